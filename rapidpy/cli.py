@@ -32,9 +32,7 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--realtime", action="store_true", help="pace simulated time to the wall clock")
     _add_config_options(p)
     p.add_argument("--io", metavar="FILE", help="input script: input signal changes in simulated time (needs --config)")
-    from rapidpy.sensors.service import add_sensor_options
-
-    add_sensor_options(p, config=False)
+    _add_sensor_options(p)
     p.add_argument("--robot", action="append", metavar="[TASK=]NAME|URDF",
                    help="the robot: irb2600, irb1600, irb140 or a 6-axis URDF file (default: "
                         "irb2600); TASK=NAME for the motion task TASK of a backup (repeatable)")
@@ -43,6 +41,19 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
                    help="draw the programmed points, the TCP path and the corners "
                         "(needs matplotlib: pip install 'rapidpy-sim[plot]')")
     p.set_defaults(func=cmd_run)
+
+
+def _add_sensor_options(p: argparse.ArgumentParser) -> None:
+    """--serial CH=DEV (repeatable), --sim and --seam FILE: what
+    rapidpy.sensors.service.service_from_args reads (with --config)."""
+    p.add_argument("--serial", metavar="CH=DEV", action="append", default=[],
+                   help="map a serial channel of SIO.cfg to a host device or pyserial "
+                        "URL, e.g. COM1=/dev/ttyUSB0 (repeatable)")
+    p.add_argument("--sim", action="store_true",
+                   help="simulate every configured sensor that does not answer")
+    p.add_argument("--seam", metavar="FILE",
+                   help="SEAM.json the simulated sensors measure (default: seam.json of "
+                        "--config, else a straight seam)")
 
 
 def _add_config_options(p: argparse.ArgumentParser) -> None:
@@ -188,6 +199,8 @@ def _config_ok(args: argparse.Namespace, rep: Reporter) -> bool:
 
 def _io_service(args: argparse.Namespace, files: list[str], rep: Reporter) -> tuple | None:
     """The I/O system of `--config` (EIO.cfg) and `--io`; None after reporting a load error."""
+    if getattr(args, "config", None) is None and getattr(args, "io", None) is None:
+        return None, {}  # nothing to configure (and no I/O modules to import)
     from rapidpy.diagnostics import LoadError
     from rapidpy.io.service import io_service_from_args
 

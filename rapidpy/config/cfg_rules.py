@@ -116,7 +116,7 @@ def lint_file(cfg: CfgFile, path: Path) -> list[Diagnostic]:
 
 
 def _signal_name(name: object, inst: object) -> list[Diagnostic]:
-    from rapidpy.syntax.errors_table import RESERVED
+    from rapidpy.syntax.lexer_util import RESERVED
 
     if isinstance(name, str) and name.upper() in RESERVED:
         pos = inst.position_of("Name")  # type: ignore[attr-defined]

@@ -62,7 +62,6 @@ __all__ = [
     "SEAM_FILE_NAMES",
     "UNKNOWN_DEVICE_ERROR",
     "SensorService",
-    "add_sensor_options",
     "parse_serial_map",
     "service_from_args",
 ]
@@ -492,22 +491,6 @@ def _load_seam(path: Path) -> tuple[Any, dict[str, Any]]:
         raise LoadError([Diagnostic("error", Position(str(path), 1, 1),
                                     f"bad seam file: {what}")]) from None
     return seam, sensor
-
-
-def add_sensor_options(parser: Any, *, config: bool = True) -> None:
-    """Add --config DIR (unless `config` is False: another service owns it), --serial
-    CH=DEV (repeatable), --sim and --seam FILE to an argparse parser (`rapidpy run`)."""
-    if config:
-        parser.add_argument("--config", metavar="DIR",
-                            help="controller configuration folder (SIO.cfg, ...)")
-    parser.add_argument("--serial", metavar="CH=DEV", action="append", default=[],
-                        help="map a serial channel of SIO.cfg to a host device or pyserial "
-                             "URL, e.g. COM1=/dev/ttyUSB0 (repeatable)")
-    parser.add_argument("--sim", action="store_true",
-                        help="simulate every configured sensor that does not answer")
-    parser.add_argument("--seam", metavar="FILE",
-                        help="SEAM.json the simulated sensors measure (default: seam.json of "
-                             "--config, else a straight seam)")
 
 
 def service_from_args(args: Any, report: Callable[[Diagnostic], None] | None = None

@@ -20,16 +20,7 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedTok
 
 from rapidpy.diagnostics import Position, RapidSyntaxError
 from rapidpy.syntax import ast
-from rapidpy.syntax.lexer_util import MAX_NAME, code_end_before, line_col
-
-RESERVED_WORDS = (
-    "ALIAS AND BACKWARD CASE CONNECT CONST DEFAULT DIV DO ELSE ELSEIF ENDFOR ENDFUNC ENDIF "
-    "ENDMODULE ENDPROC ENDRECORD ENDTEST ENDTRAP ENDWHILE ERROR EXIT FALSE FOR FROM FUNC GOTO IF "
-    "INOUT LOCAL MOD MODULE NOSTEPIN NOT NOVIEW OR PERS PROC RAISE READONLY RECORD RETRY RETURN "
-    "STEP SYSMODULE TASK TEST THEN TO TRAP TRUE TRYNEXT UNDO VAR VIEWONLY WHILE WITH XOR"
-).split()
-# the grammar names every keyword terminal after its word
-RESERVED = {w: w for w in RESERVED_WORDS}
+from rapidpy.syntax.lexer_util import MAX_NAME, RESERVED, code_end_before, line_col
 
 # block closer -> (opener terminal, what it closes)
 CLOSERS = {

@@ -11,6 +11,10 @@ callbacks (so the AST is identical) with:
 Whenever anything goes wrong (an unknown character, a token the table rejects) the caller
 re-parses with lark's full parser, which produces the exact UnexpectedInput for the error
 messages; so this fast path never has to explain errors and can never change their text.
+
+Only building a FastLALR from a lark parser imports lark; one loaded from rapidpy.cache holds
+no lark object (lark's child filters are replaced by _Filter and _Expand), so a parse that
+needs no fallback never imports lark (about 60 ms of a `rapidpy check`).
 """
 
 from __future__ import annotations
@@ -18,14 +22,10 @@ from __future__ import annotations
 import copy
 import re
 from functools import partial
+from typing import TYPE_CHECKING
 
-from lark import Lark
-from lark.parse_tree_builder import (
-    ChildFilterLALR,
-    ChildFilterLALR_NoPlaceholders,
-    ExpandSingleChild,
-)
-from lark.parsers.lalr_analysis import Shift
+if TYPE_CHECKING:
+    from lark import Lark
 
 
 class Tok:
@@ -92,6 +92,12 @@ def _specialize(cb, size: int, default) -> tuple[int, object]:
     compiled once per rule into a lambda with constant indices (same result, no loop).
     `default` is the transformer's __default__ (the callback of rules it has no method for).
     """
+    from lark.parse_tree_builder import (
+        ChildFilterLALR,
+        ChildFilterLALR_NoPlaceholders,
+        ExpandSingleChild,
+    )
+
     cb = _portable(cb, default)
     if type(cb) is ExpandSingleChild and size == 1:
         return UNIT, None
@@ -102,8 +108,8 @@ def _specialize(cb, size: int, default) -> tuple[int, object]:
         else:
             include = [(i, exp, 0) for i, exp in cb.to_include]
             trailing = 0
-        if any(exp for _i, exp, _n in include):
-            return CALL, cb  # inlined `_rule` children: keep lark's own filter
+        if any(exp for _i, exp, _n in include):  # inlined `_rule` children
+            return CALL, _Expand(include, trailing, _portable(cb.node_builder, default))
         items: list[str] = []
         for i, _exp, nones in include:
             items += ["None"] * nones + [f"c[{i}]"]
@@ -152,6 +158,36 @@ def _none(_children: list) -> None:
     return None
 
 
+class _Expand:
+    """lark's ChildFilterLALR for a rule with inlined children (`_rule`, repetitions): the
+    children at `include` (index, splice its .children?, Nones before it), then `trailing`
+    Nones, given to `inner`. The same filtering as lark's, in a class of ours, so a cached
+    FastLALR needs no lark import."""
+
+    __slots__ = ("include", "trailing", "inner")
+
+    def __init__(self, include: list[tuple[int, bool, int]], trailing: int, inner) -> None:
+        self.include = [tuple(x) for x in include]
+        self.trailing = trailing
+        self.inner = inner
+
+    def __call__(self, children: list):
+        filtered: list = []
+        for i, expand, nones in self.include:
+            if nones:
+                filtered += [None] * nones
+            if expand:
+                if filtered:
+                    filtered += children[i].children
+                else:  # left recursion: take the list over (each value is used once)
+                    filtered = children[i].children
+            else:
+                filtered.append(children[i])
+        if self.trailing:
+            filtered += [None] * self.trailing
+        return self.inner(filtered)
+
+
 class _Filter:
     """How a ChildFilter is compiled: the callback `inner` on the children at `items` (a
     Python list display of `c[i]` and `None`). Kept so a FastLALR can be pickled: the lambda
@@ -185,6 +221,8 @@ class FastLALR:
         """`number_node(value, line, col)`, if given, builds the node of a NUMBER token in the
         tokenizer; the rule `NUMBER -> number` then only passes it through (numbers are the
         most frequent token of robtarget-heavy modules)."""
+        from lark.parsers.lalr_analysis import Shift
+
         table = lark.parser.parser._parse_table
         callbacks = lark._callbacks
         default = getattr(lark.options.transformer, "__default__", None)

@@ -7,7 +7,8 @@ tables and callbacks through rapidpy.syntax.fast_lalr, whose tables rapidpy.cach
 processes (keyed by the grammar and these sources), so lark's parser is only built when it is
 needed: on any trouble of the fast path lark's own parser takes over, so every failure is a lark UnexpectedInput turned into a RapidSyntaxError with a position
 and a message in RAPID terms (rapidpy.syntax.errors_table). No other exception escapes.
-One lock serializes parses (the transformer holds the current path and text).
+One lock serializes parses (the transformer holds the current path and text). lark itself is
+imported only when its parser is needed (building the tables, a fallback, an error).
 """
 
 from __future__ import annotations
@@ -16,9 +17,7 @@ import gc
 import os
 import threading
 from pathlib import Path
-
-from lark import Lark, Token
-from lark.exceptions import LarkError, UnexpectedInput
+from typing import TYPE_CHECKING
 
 from rapidpy.cache import load as cache_load
 from rapidpy.cache import source_key
@@ -26,10 +25,12 @@ from rapidpy.cache import store as cache_store
 from rapidpy.diagnostics import Position, RapidSyntaxError, SourceCache
 from rapidpy.resources import data_dir
 from rapidpy.syntax import ast
-from rapidpy.syntax.errors_table import RESERVED, describe_error
 from rapidpy.syntax.fast_lalr import Fallback, FastLALR
-from rapidpy.syntax.lexer_util import decode_source, looks_binary
+from rapidpy.syntax.lexer_util import RESERVED, decode_source, looks_binary
 from rapidpy.syntax.transform import RapidTransformer
+
+if TYPE_CHECKING:
+    from lark import Lark, Token
 
 START_RULES = ["module", "signatures", "interactive", "expression"]
 
@@ -56,6 +57,8 @@ def _reserved_callback(tok: Token) -> Token:
 def build_parser(strict: bool = False, cache: bool = True,
                  transformer: RapidTransformer | None = None) -> Lark:
     """A new lark parser for the RAPID grammar (strict=True fails on any grammar conflict)."""
+    from lark import Lark
+
     return Lark(
         grammar_path().read_text(encoding="utf-8"),
         parser="lalr",
@@ -133,22 +136,32 @@ def _run(text: str, path: str, start: str, allow_ref: bool = False, fast: bool =
             return _get_parser()[0].parse(text, start=start)
         except RapidSyntaxError:
             raise
-        except UnexpectedInput as exc:
-            err = describe_error(exc, text, path, start)
         except RecursionError:
             err = RapidSyntaxError(Position(path, 1, 1), "input nested too deeply to parse")
-        except LarkError as exc:
-            err = RapidSyntaxError(Position(path, 1, 1), f"cannot parse: {exc}")
-        except Exception as exc:  # a parser bug must not show users a traceback
-            err = RapidSyntaxError(
-                Position(path, 1, 1),
-                f"internal parser error (please report): {type(exc).__name__}: {exc}",
-            )
+        except Exception as exc:
+            err = _syntax_error(exc, text, path, start)
         finally:
             tr.reset(path, "", allow_ref)
             if gc_was_enabled:
                 gc.enable()
     raise err
+
+
+def _syntax_error(exc: Exception, text: str, path: str, start: str) -> RapidSyntaxError:
+    """The RapidSyntaxError for an exception of lark's parser; any other exception is a parser
+    bug, which must not show users a traceback either."""
+    from lark.exceptions import LarkError, UnexpectedInput
+
+    if isinstance(exc, UnexpectedInput):
+        from rapidpy.syntax.errors_table import describe_error
+
+        return describe_error(exc, text, path, start)
+    if isinstance(exc, LarkError):
+        return RapidSyntaxError(Position(path, 1, 1), f"cannot parse: {exc}")
+    return RapidSyntaxError(
+        Position(path, 1, 1),
+        f"internal parser error (please report): {type(exc).__name__}: {exc}",
+    )
 
 
 def parse_module(text: str, path: str = "<string>") -> ast.Module:

@@ -11,8 +11,6 @@ from __future__ import annotations
 
 import re
 
-from lark import Transformer
-
 from rapidpy.diagnostics import Position, RapidSyntaxError
 from rapidpy.syntax import ast
 from rapidpy.syntax.lexer_util import LiteralError, decode_number, decode_string, init_span
@@ -50,15 +48,27 @@ def make_position(file: str, line: int, col: int) -> Position:
     return p
 
 
-class RapidTransformer(Transformer):
+class RuleTree:
+    """The value of a rule the transformer has no method for: only lark's generated
+    repetition rules (`__x_star_0`), whose children the parent rule's filter splices in."""
+
+    __slots__ = ("data", "children")
+
+    def __init__(self, data: str, children: list) -> None:
+        self.data = data
+        self.children = children
+
+
+class RapidTransformer:
     """Lark callbacks producing ast nodes; `path`/`text` are set per parse by the parser.
 
+    A plain object, not a lark Transformer: lark's LALR parser only looks its callbacks up by
+    rule name (and `__default__`), so parsing through the fast path needs no lark import.
     Tokens are read through `.type`, `.value`, `.line`, `.column`, `.start_pos`, `.end_pos`
     only, so lark's Token and the fast path's Tok both work.
     """
 
     def __init__(self) -> None:
-        super().__init__(visit_tokens=False)
         self.path = "<string>"
         self.text = ""
         self.allow_ref = False
@@ -68,6 +78,9 @@ class RapidTransformer(Transformer):
         """Prepare for one parse (also before lark re-parses after a fast-path fallback)."""
         self.path, self.text, self.allow_ref = path, text, allow_ref
         self.open = set()
+
+    def __default__(self, data: str, children: list, _meta) -> RuleTree:
+        return RuleTree(data, children)
 
     # ------------------------------------------------------------ helpers
 
