@@ -10,14 +10,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal
+from typing import Literal, NamedTuple
 
 Severity = Literal["error", "warning", "note"]
 
 
-@dataclass(frozen=True, slots=True)
-class Position:
-    """A place in a source file; line and col are 1-based (col counts characters)."""
+class Position(NamedTuple):
+    """A place in a source file; line and col are 1-based (col counts characters).
+
+    A named tuple (immutable, compared and hashed by value) because every AST node has one:
+    the parser makes one per node with `tuple.__new__(Position, (file, line, col))`, a
+    single C call, and pickling them (rapidpy.cache) is as cheap as pickling a tuple."""
 
     file: str
     line: int
@@ -26,10 +29,8 @@ class Position:
     def __str__(self) -> str:
         return f"{self.file}:{self.line}:{self.col}"
 
-    def __reduce__(self) -> tuple:
-        # pickle (rapidpy.cache) through __init__: the state protocol dataclasses give frozen
-        # slotted classes walks fields() for every instance, several times slower
-        return (Position, (self.file, self.line, self.col))
+    def __repr__(self) -> str:
+        return f"Position(file={self.file!r}, line={self.line!r}, col={self.col!r})"
 
 
 NOWHERE = Position("<unknown>", 0, 0)

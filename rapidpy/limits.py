@@ -66,7 +66,6 @@ def compile_diagnostics(program: Any) -> list[Diagnostic]:
     """Located errors for user routines of a checked `program` that cannot be compiled
     (what `run` would refuse at load), so `check` reports them too. Only routines nested
     deep enough to come near the limits are compiled (cheap for ordinary programs)."""
-    from rapidpy.interp import Task
     from rapidpy.syntax import ast
 
     deep = [sym for sym in program.routines
@@ -74,6 +73,8 @@ def compile_diagnostics(program: Any) -> list[Diagnostic]:
             and may_be_too_deep(sym.decl) and not _is_system(sym)]
     if not deep:
         return []
+    from rapidpy.interp import Task
+
     try:
         Task(program, home=".", out=lambda s: None, log=lambda s: None)
     except LoadError as exc:

@@ -173,9 +173,10 @@ class Checker(StmtChecker):
                 if b is not None and b.kind == "global" and b.storage == "CONST":
                     out.append(b)
             elif t is ast.Aggregate:
-                for it in e.items:
-                    if type(it) is not ast.NumLit:  # most items of position data: no names
-                        refs(it, out)
+                if not e.numbers_only:  # position data: no names inside
+                    for it in e.items:
+                        if type(it) is not ast.NumLit:
+                            refs(it, out)
             elif t is ast.Binary:
                 refs(e.left, out)
                 refs(e.right, out)

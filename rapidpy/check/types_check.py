@@ -495,6 +495,8 @@ class ExprChecker(Declarer):
         if t is ast.NumLit or t is ast.StrLit or t is ast.BoolLit or t is ast.Placeholder:
             return None
         if t is ast.Aggregate:
+            if e.numbers_only:
+                return None
             for it in e.items:
                 p = self.const_problem(it, literal)
                 if p is not None:

@@ -107,9 +107,11 @@ class Binary(Expr):
 
 @dataclass(slots=True, eq=False)
 class Aggregate(Expr):
-    """`[e1, e2, ...]`: a record or array value."""
+    """`[e1, e2, ...]`: a record or array value. `numbers_only`: every leaf is a number literal
+    (the parser's NUMAGG form, e.g. a robtarget), so no name, call or operator is inside."""
 
     items: list[Expr]
+    numbers_only: bool = field(default=False, kw_only=True)
 
 
 @dataclass(slots=True, eq=False)

@@ -314,10 +314,11 @@ class FastLALR:
                 typ = tok.type
             else:
                 tstart = m.start(kind)
-                nl = count("\n", last, tstart)
-                if nl:
-                    line += nl
-                    line_start = rfind("\n", last, tstart) + 1
+                if tstart != last:  # a gap (blanks, comments, shared tokens) since the last
+                    nl = count("\n", last, tstart)
+                    if nl:
+                        line += nl
+                        line_start = rfind("\n", last, tstart) + 1
                 value = m.group(kind)
                 last = pos
                 if kind == "NAME":

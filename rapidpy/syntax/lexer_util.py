@@ -79,6 +79,9 @@ def decode_number(text: str) -> float:
     return float(text)
 
 
+_BLANK_OR_COMMENT = frozenset(" \t\r\n\f\x1a\ufeff!")
+
+
 def skip_blank(text: str, pos: int, end: int) -> int:
     """First offset >= pos that is not whitespace or inside a `!` comment (outside strings)."""
     while pos < end:
@@ -127,6 +130,10 @@ def code_end_before(text: str, pos: int, floor: int = 0) -> int:
 
 def init_span(text: str, after_assign: int, semi: int) -> tuple[int, int]:
     """(start, end) of an initializer between the end of `:=` and the `;` offset."""
+    if semi > after_assign and text[after_assign] not in _BLANK_OR_COMMENT \
+            and text[semi - 1] not in _BLANK_OR_COMMENT:
+        # `:=value;`: nothing to skip (a `!` comment cannot end just before `;`)
+        return after_assign, semi
     start = skip_blank(text, after_assign, semi)
     return start, code_end_before(text, semi, start)
 

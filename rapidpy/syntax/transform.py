@@ -28,24 +28,18 @@ OP_PREC = {  # the same by ast.Binary.op
 }
 NOT_PREC = 3
 REL_PREC = 4
-#: the parts of a NUMAGG token: brackets and (signed) numbers; blanks and commas are skipped
-_AGG_PART = re.compile(r"[\[\]]|[+-]?[^\s,\[\]]+")
+#: the runs of a NUMAGG token: a bracket, or what lies between two (numbers, commas, blanks)
+_AGG_RUN = re.compile(r"[\[\]]|[^\[\]]+")
+_BLANK = ("", " ", "\t")
 _RADIX = re.compile(r"0[xXoObB]")
 
 
-_new = object.__new__
-_set_file = Position.file.__set__  # type: ignore[attr-defined]
-_set_line = Position.line.__set__  # type: ignore[attr-defined]
-_set_col = Position.col.__set__  # type: ignore[attr-defined]
+_new_tuple = tuple.__new__
 
 
 def make_position(file: str, line: int, col: int) -> Position:
-    """Position(file, line, col) without the frozen dataclass __init__ (half the cost)."""
-    p = _new(Position)
-    _set_file(p, file)
-    _set_line(p, line)
-    _set_col(p, col)
-    return p
+    """Position(file, line, col) without the named tuple's Python-level __new__."""
+    return _new_tuple(Position, (file, line, col))
 
 
 class RuleTree:
@@ -73,11 +67,15 @@ class RapidTransformer:
         self.text = ""
         self.allow_ref = False
         self.open: set[int] = set()  # ids of expression nodes no parenthesis has closed yet
+        #: number spelling -> value, per parse: decoding a float costs several times a dict
+        #: lookup, and position data repeats its numbers (0, 1, 9E+09, quaternions)
+        self.numbers: dict[str, float] = {}
 
     def reset(self, path: str, text: str, allow_ref: bool) -> None:
         """Prepare for one parse (also before lark re-parses after a fast-path fallback)."""
         self.path, self.text, self.allow_ref = path, text, allow_ref
         self.open = set()
+        self.numbers = {}
 
     def __default__(self, data: str, children: list, _meta) -> RuleTree:
         return RuleTree(data, children)
@@ -85,7 +83,7 @@ class RapidTransformer:
     # ------------------------------------------------------------ helpers
 
     def _pos(self, tok) -> Position:
-        return make_position(self.path, tok.line, tok.column)
+        return _new_tuple(Position, (self.path, tok.line, tok.column))
 
     def _error(self, tok, message: str, offset: int = 0) -> RapidSyntaxError:
         return RapidSyntaxError(Position(self.path, tok.line, tok.column + offset), message)
@@ -242,7 +240,8 @@ class RapidTransformer:
         return len(c)
 
     def type_ref(self, c):
-        return ast.TypeRef(self._pos(c[0]), c[0].value)
+        tok = c[0]
+        return ast.TypeRef(_new_tuple(Position, (self.path, tok.line, tok.column)), tok.value)
 
     # ------------------------------------------------------------ statements
 
@@ -250,7 +249,9 @@ class RapidTransformer:
         return ast.Assign(c[0].pos, c[0], c[2])
 
     def proc_call(self, c):
-        return ast.ProcCall(self._pos(c[0]), c[0].value, c[1] or [])
+        tok = c[0]
+        return ast.ProcCall(_new_tuple(Position, (self.path, tok.line, tok.column)), tok.value,
+                            c[1] or [])
 
     def late_call(self, c):
         return ast.ProcCall(self._pos(c[0]), None, c[2] or [], late=c[1])
@@ -405,38 +406,64 @@ class RapidTransformer:
 
     def number_node(self, text: str, line: int, col: int) -> ast.NumLit:
         """NumLit of a NUMBER token (also called by the fast path's tokenizer)."""
-        return ast.NumLit(make_position(self.path, line, col), decode_number(text), text)
+        value = self.numbers.get(text)
+        if value is None:
+            value = self.numbers[text] = decode_number(text)
+        return ast.NumLit(make_position(self.path, line, col), value, text)
 
     def number_aggregate(self, c):
         """A NUMAGG token (`[[1,2,3],[1,0,0,0]]` on one line): the Aggregate of NumLit (or
-        Unary - / + of NumLit) nodes the general `[expr, ...]` form builds, with positions."""
+        Unary - / + of NumLit) nodes the general `[expr, ...]` form builds, with positions.
+
+        The lexer has already checked the token's shape (grammar/rapid.lark), so it is only
+        cut: at brackets by one regex, and each run of numbers between them at its commas
+        by str.split (most numbers of a robtarget are in such runs)."""
         tok = c[0]
+        text = tok.value
         line, col0 = tok.line, tok.column
         path = self.path
-        num_lit, aggregate, unary, pos = ast.NumLit, ast.Aggregate, ast.Unary, make_position
+        num_lit, aggregate, unary, new_tuple = ast.NumLit, ast.Aggregate, ast.Unary, _new_tuple
+        numbers = self.numbers
         # decode_number only differs from float for 0x / 0o / 0b numbers
-        decode = decode_number if _RADIX.search(tok.value) else float
+        decode = decode_number if _RADIX.search(text) else float
         stack: list[tuple[int, list]] = []
         items: list = []
         node = None
-        for m in _AGG_PART.finditer(tok.value):
-            part = m.group()
-            first = part[0]
-            if first == "[":
+        for m in _AGG_RUN.finditer(text):
+            run = m.group()
+            if run == "[":
                 stack.append((m.start(), items))
                 items = []
-            elif first == "]":
+            elif run == "]":
                 start, outer = stack.pop()
-                node = aggregate(pos(path, line, col0 + start), items)
+                node = aggregate(new_tuple(Position, (path, line, col0 + start)), items)
+                node.numbers_only = True
                 outer.append(node)
                 items = outer
-            elif first == "-" or first == "+":
+            else:  # numbers, commas and blanks
                 col = col0 + m.start()
-                digits = part[1:]
-                num = num_lit(pos(path, line, col + 1), decode(digits), digits)
-                items.append(unary(pos(path, line, col), first, num))
-            else:
-                items.append(num_lit(pos(path, line, col0 + m.start()), decode(part), part))
+                for part in run.split(","):
+                    width = len(part) + 1
+                    if part[:1] in _BLANK or part[-1:] in _BLANK:
+                        stripped = part.lstrip(" \t")
+                        col += len(part) - len(stripped)
+                        width -= len(part) - len(stripped)
+                        part = stripped.rstrip(" \t")
+                    if part:
+                        first = part[0]
+                        if first == "-" or first == "+":
+                            digits = part[1:]
+                            value = numbers.get(digits)
+                            if value is None:
+                                value = numbers[digits] = decode(digits)
+                            num = num_lit(new_tuple(Position, (path, line, col + 1)), value, digits)
+                            items.append(unary(new_tuple(Position, (path, line, col)), first, num))
+                        else:
+                            value = numbers.get(part)
+                            if value is None:
+                                value = numbers[part] = decode(part)
+                            items.append(num_lit(new_tuple(Position, (path, line, col)), value, part))
+                    col += width
         return node
 
     def string(self, c):
@@ -459,8 +486,9 @@ class RapidTransformer:
     def placeholder(self, c):
         return ast.Placeholder(self._pos(c[0]), c[0].type[3:])
 
-    def name_ref(self, c):
-        return ast.Name(self._pos(c[0]), c[0].value)
+    def name_ref(self, c):  # the most frequent node: its position is built inline
+        tok = c[0]
+        return ast.Name(_new_tuple(Position, (self.path, tok.line, tok.column)), tok.value)
 
     def call(self, c):
         return ast.Call(self._pos(c[0]), c[0].value, c[1] or [])
