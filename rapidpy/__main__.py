@@ -3,8 +3,8 @@
 import sys
 
 try:
-    from rapidpy.cli import main
+    from rapidpy.cli import entry
 except KeyboardInterrupt:  # Ctrl-C while Python was still importing the command
     sys.exit(130)
 
-sys.exit(main())
+entry()

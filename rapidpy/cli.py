@@ -13,9 +13,11 @@ program ended but its PERS values could not be written back, 128 + N stopped by 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import NoReturn
 
 from rapidpy.console import TOO_DEEP, Reporter
 from rapidpy.signals_stop import StopSignals, as_host_stop, signal_name
@@ -303,7 +305,27 @@ def cmd_calibrate(args: argparse.Namespace, rep: Reporter) -> int:
     return ltc_main(args, rep.tp_line, rep.error_line)
 
 
-def main(argv: Sequence[str] | None = None) -> int:
+def entry() -> NoReturn:
+    """The `rapidpy` command itself (console script, `python -m rapidpy`): main(), then exit.
+
+    After `check` the process ends with os._exit once stdout and stderr are flushed: it has
+    written nothing else, and freeing the AST of a large program object by object at
+    interpreter shutdown only costs time (as mypy does)."""
+    sys.exit(main(fast_exit=True))
+
+
+def _exit_now(code: int) -> NoReturn:
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe: nothing more can be written anyway
+            pass
+    os._exit(code)
+
+
+def main(argv: Sequence[str] | None = None, *, fast_exit: bool = False) -> int:
+    """Run one `rapidpy` command line; the exit status. `fast_exit` (the command itself
+    only): end the process right after `check` (see entry)."""
     from rapidpy.loader import allow_deep_recursion
 
     allow_deep_recursion()
@@ -320,7 +342,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         with stops:
             if args.func is cmd_run:
                 return int(cmd_run(args, rep, stops))
-            return int(args.func(args, rep))
+            code = int(args.func(args, rep))
+        if fast_exit and args.func is cmd_check:
+            rep.flush()
+            _exit_now(code)
+        return code
     except BrokenPipeError:
         return EXIT_OK
     except KeyboardInterrupt as exc:  # before the program ran (loading, checking) or in check
@@ -342,4 +368,4 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()

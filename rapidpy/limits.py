@@ -87,7 +87,21 @@ def may_be_too_deep(routine: Any) -> bool:
     deep as Python allows.) Such routines are compiled at load, so `run` and `check`
     refuse them there; the others are compiled when first called. An expression nested
     some 190 levels deep (calls in calls) is found only then: ERR_PRGMEMFULL at its line."""
-    return _depth(routine.body) >= MAX_BLOCKS // 2
+    return _reaches(routine.body, MAX_BLOCKS // 2)
+
+
+def _reaches(stmts: list[Any], depth: int) -> bool:
+    """Do statements nest `depth` levels deep in `stmts` (its own statements are level 1)?
+    Only compound statements are entered, and the walk stops at the first that does."""
+    if depth <= 1:
+        return bool(stmts)
+    for s in stmts:
+        if type(s) in _FLAT:
+            continue
+        for child in _bodies(s):
+            if _reaches(child, depth - 1):
+                return True
+    return False
 
 
 def _is_system(sym: Any) -> bool:
@@ -95,19 +109,18 @@ def _is_system(sym: Any) -> bool:
     return pos is not None and str(pos.file).endswith((".sys", ".sig")) and "stdlib" in str(pos.file)
 
 
-def _depth(stmts: list[Any]) -> int:
-    """Statement nesting depth of a statement list (IF, FOR, WHILE, TEST bodies)."""
-    best = 0
-    stack = [(s, 1) for s in stmts]
-    while stack:
-        s, d = stack.pop()
-        best = max(best, d)
-        for child in _bodies(s):
-            stack.extend((c, d + 1) for c in child)
-    return best
+_BODY_FIELDS = ("body", "else_body", "default", "branches", "cases")
+#: statement classes with none of _BODY_FIELDS (calls, assignments...): nothing nests in them
+_FLAT: set[type] = set()
 
 
 def _bodies(s: Any) -> list[list[Any]]:
+    t = type(s)
+    if t in _FLAT:
+        return []
+    if not any(hasattr(t, name) for name in _BODY_FIELDS):
+        _FLAT.add(t)
+        return []
     out: list[list[Any]] = []
     for name in ("body", "else_body", "default"):
         v = getattr(s, name, None)

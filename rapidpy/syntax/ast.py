@@ -107,11 +107,12 @@ class Binary(Expr):
 
 @dataclass(slots=True, eq=False)
 class Aggregate(Expr):
-    """`[e1, e2, ...]`: a record or array value. `numbers_only`: every leaf is a number literal
-    (the parser's NUMAGG form, e.g. a robtarget), so no name, call or operator is inside."""
+    """`[e1, e2, ...]`: a record or array value. `numbers_only` (a hint for the checker, not
+    part of the value): True when the parser knows every leaf is a number literal (its NUMAGG
+    form, e.g. a robtarget), so no name, call or operator is inside."""
 
     items: list[Expr]
-    numbers_only: bool = field(default=False, kw_only=True)
+    numbers_only: bool = field(default=False, kw_only=True, repr=False)
 
 
 @dataclass(slots=True, eq=False)

@@ -20,6 +20,7 @@ needs no fallback never imports lark (about 60 ms of a `rapidpy check`).
 from __future__ import annotations
 
 import copy
+import marshal
 import re
 from functools import partial
 from typing import TYPE_CHECKING
@@ -76,6 +77,23 @@ OPERATORS = {
 SHARED = {
     ch: Tok(OPERATORS[ch], ch, -1, -1, 0, 0) for ch in (",", ":", "(", ")", "{", "}", "]", ".", "|", "?")
 }
+
+def numagg_regex() -> str:
+    """The fast lexer's NUMAGG: the grammar's aggregate of numbers (up to three levels deep,
+    on one line) with decimal numbers only. A hex, octal or binary number in brackets takes the
+    general `[expr, ...]` form instead, which builds the same nodes; the shorter regex compiles
+    in a fifth of the time (it is compiled by every process that parses)."""
+    num = r"[+-]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?"
+    ws = r"[\ \t]*"
+
+    def listed(item: str) -> str:
+        return rf"\[{ws}{item}{ws}(?:,{ws}{item}{ws})*\]"
+
+    # (number | [numbers] | [[numbers] or numbers]) is (number | [[numbers] or numbers])
+    inner = listed(f"(?:{num}|{listed(num)})")
+    return listed(f"(?:{num}|{inner})")
+
+
 # keywords that are names wherever the table does not want them: word -> provisional type
 SOFT_KEYWORDS = {"REF": "?REF"}
 
@@ -199,19 +217,35 @@ class _Filter:
         self.items = items
         self.inner = inner
 
-    def compile(self):
-        return eval(f"lambda c: f([{self.items}])", {"f": self.inner})  # noqa: S307 - from ints
 
-
-def _compiled(recipes: list[tuple]) -> list[tuple]:
+def _compiled(recipes: list[tuple], code: bytes | None = None) -> tuple[list[tuple], bytes]:
     """The rules with each _Filter recipe made its lambda, one-child CALLs made CALL1 (a
-    filter keeping that one child is its callback itself: the same list goes in)."""
+    filter keeping that one child is its callback itself: the same list goes in), and the
+    marshalled code of those lambdas.
+
+    All lambdas come from one tuple display; compiling it costs more than the rest of loading
+    the parser, so its code object, marshalled, is kept with the cached parser (`code`; the
+    cache key holds the Python version, whose bytecode marshal writes)."""
+    filters = [arg for size, _how, arg, _origin in recipes
+               if type(arg) is _Filter and not (size == 1 and arg.items == "c[0]")]
+    namespace = {f"f{k}": f.inner for k, f in enumerate(filters)}
+    compiled = None
+    if code is not None:
+        try:
+            compiled = marshal.loads(code)
+        except (EOFError, ValueError, TypeError):
+            compiled = None
+    if compiled is None:
+        source = "(" + "".join(f"lambda c: f{k}([{f.items}])," for k, f in enumerate(filters)) + ")"
+        compiled = compile(source, "<fast_lalr filters>", "eval")
+        code = marshal.dumps(compiled)
+    lambdas = dict(zip(map(id, filters), eval(compiled, namespace), strict=True))  # noqa: S307 - from ints
     out = []
     for size, how, arg, origin in recipes:
         if type(arg) is _Filter:
-            arg = arg.inner if size == 1 and arg.items == "c[0]" else arg.compile()
+            arg = arg.inner if size == 1 and arg.items == "c[0]" else lambdas[id(arg)]
         out.append((size, CALL1 if how == CALL and size == 1 else how, arg, origin))
-    return out
+    return out, code
 
 
 class FastLALR:
@@ -246,7 +280,7 @@ class FastLALR:
                         rules.append((size, *how, arg.origin.name))
                     row[sym] = ~idx
         self.recipes = rules
-        self.rules = _compiled(rules)
+        self.rules, self.filter_code = _compiled(rules)
         self.start_states = dict(table.start_states)
         self.end_states = dict(table.end_states)
         names = {t.name for t in lark.terminals}
@@ -260,19 +294,18 @@ class FastLALR:
         missing = (set(OPERATORS.values()) | {"NAME", "NUMBER", "STRING", "HEADER", "NUMAGG"}) - names
         if missing:
             raise ValueError(f"fast lexer terminals unknown to the grammar: {sorted(missing)}")
-        # the aggregate-of-numbers token exactly as the grammar composes it
-        numagg = lark.get_terminal("NUMAGG").pattern.to_regexp().replace(" ", "\\ ")
-        self.token_re = re.compile(_TOKEN.replace("{numagg}", numagg), re.VERBOSE)
+        self.token_re = re.compile(_TOKEN.replace("{numagg}", numagg_regex()), re.VERBOSE)
 
     def __getstate__(self) -> dict:
         """The tables and the callbacks' recipes (rapidpy.cache keeps them between runs)."""
         return {"table": self.table, "recipes": self.recipes, "start_states": self.start_states,
                 "end_states": self.end_states, "keywords": self.keywords,
-                "number_node": self.number_node, "token_re": self.token_re.pattern}
+                "number_node": self.number_node, "token_re": self.token_re.pattern,
+                "filter_code": self.filter_code}
 
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
-        self.rules = _compiled(self.recipes)
+        self.rules, self.filter_code = _compiled(self.recipes, state.get("filter_code"))
         self.token_re = re.compile(state["token_re"], re.VERBOSE)
 
     def parse(self, text: str, start: str):

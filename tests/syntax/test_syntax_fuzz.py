@@ -2,6 +2,7 @@
 
 import re
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from syntax_samples import FULL, PLACEHOLDERS, SIGNATURES
@@ -132,3 +133,17 @@ def test_fast_path_agrees_with_lark_on_token_soup(text):
 def test_comment_at_end_is_not_a_name():
     fast, slow = _both_paths("!a", "expression")
     assert fast == slow and "unexpected end of file" in fast
+
+
+@pytest.mark.parametrize("agg", [
+    "[1,2,3]", "[[1, -2 ,3],[ +4,5]]", "[0x1F,0b101,-0o17]", "[[0x10,2],[3,4]]",
+    "[[[1,2],[3]],[4]]", "[[[[1]]]]", "[1,[2,[3,[4]]]]", "[ .5 , 5. , 1E+3 ,-1e-3 ]",
+    "[[500.5,-200.25,300],[0.707107,0,0.707107,0],[0,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]]",
+])
+def test_number_aggregates_agree_with_lark(agg):
+    """The fast lexer's NUMAGG is decimal-only and lark's is not: an aggregate of hex numbers
+    or one deeper than three levels takes the general form, and both give the same nodes."""
+    text = f"MODULE m\nCONST num a{{1}} := {agg};\nPROC p()\n  x := {agg};\nENDPROC\nENDMODULE\n"
+    fast, slow = _both_paths(text, "module")
+    assert fast == slow
+    assert "Aggregate(" in fast
