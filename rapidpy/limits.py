@@ -109,24 +109,28 @@ def _is_system(sym: Any) -> bool:
     return pos is not None and str(pos.file).endswith((".sys", ".sig")) and "stdlib" in str(pos.file)
 
 
-_BODY_FIELDS = ("body", "else_body", "default", "branches", "cases")
-#: statement classes with none of _BODY_FIELDS (calls, assignments...): nothing nests in them
+#: statement class -> (its fields holding a statement list, its fields holding branches or
+#: cases, each with a statement list); both empty (calls, assignments...): nothing nests
+_BODY_FIELDS: dict[type, tuple[tuple[str, ...], tuple[str, ...]]] = {}
 _FLAT: set[type] = set()
 
 
 def _bodies(s: Any) -> list[list[Any]]:
     t = type(s)
-    if t in _FLAT:
-        return []
-    if not any(hasattr(t, name) for name in _BODY_FIELDS):
-        _FLAT.add(t)
-        return []
+    fields = _BODY_FIELDS.get(t)
+    if fields is None:
+        fields = _BODY_FIELDS[t] = (
+            tuple(n for n in ("body", "orelse", "default") if hasattr(t, n)),
+            tuple(n for n in ("branches", "cases") if hasattr(t, n)))
+        if not fields[0] and not fields[1]:
+            _FLAT.add(t)
+    lists, groups = fields
     out: list[list[Any]] = []
-    for name in ("body", "else_body", "default"):
+    for name in lists:
         v = getattr(s, name, None)
         if isinstance(v, list):
             out.append(v)
-    for name in ("branches", "cases"):
+    for name in groups:
         for item in getattr(s, name, None) or ():
             body = item[-1] if isinstance(item, tuple) else getattr(item, "body", None)
             if isinstance(body, list):

@@ -432,6 +432,9 @@ class ExprChecker(Declarer):
             self.error(e.pos, f"aggregate has {len(items)} item(s), record {exp.name} has "
                               f"{len(fields)} components")
         for it, (fname, ft) in zip(items, fields, strict=False):
+            if type(it) is ast.NumLit and (ft is NUM or ft is ERROR_TYPE):  # expect's fast path
+                it.type = NUM
+                continue
             self.expect(it, ft, None, f"component '{fname}' of {exp.name}")
         for it in items[len(fields):]:
             if type(it) is not ast.Aggregate:

@@ -68,7 +68,14 @@ def nested_if(depth: int) -> str:
             + "  ENDIF\n" * depth + "ENDPROC\nENDMODULE\n")
 
 
-@pytest.mark.parametrize("text", [nested_for(21), nested_if(99)], ids=["for21", "if99"])
+def nested_else(depth: int) -> str:
+    """Each level in the ELSE branch of the one above (the If node's `orelse`)."""
+    return ("MODULE E\nPROC main()\n" + "  IF FALSE THEN\n  ELSE\n" * depth
+            + "  TPWrite \"deep\";\n" + "  ENDIF\n" * depth + "ENDPROC\nENDMODULE\n")
+
+
+@pytest.mark.parametrize("text", [nested_for(21), nested_if(99), nested_else(99)],
+                         ids=["for21", "if99", "else99"])
 def test_deep_nesting_check_and_run_agree(tmp_path: Path, text: str) -> None:
     """Both accept the program and run it, or both refuse it at the same file:line."""
     mod = write(tmp_path, "deep.mod", text)
