@@ -19,6 +19,9 @@ compiler to read the signal's value.
 
 from __future__ import annotations
 
+import re
+from typing import Any
+
 from rapidpy.check.binding import DataSymbol, RoutineSymbol
 from rapidpy.check.symbols import Declarer, describe, is_placeholder
 from rapidpy.syntax import ast
@@ -64,6 +67,7 @@ class ExprChecker(Declarer):
         self.routine = None
         self._const_values: dict[int, float | None] = {}
         self._folding: set[int] = set()
+        self._numbers_memo: dict[tuple, tuple] = {}  # numbers_typed
 
     # ------------------------------------------------------------------ names
 
@@ -400,6 +404,13 @@ class ExprChecker(Declarer):
 
     def aggregate(self, e: ast.Aggregate, exp: RapidType | None, dims: list[int] | None) -> RapidType:
         """Type an aggregate from its context: a record of type `exp` or an array (`dims`)."""
+        if not e.expanded:  # an unread NUMAGG: checked from the shape of its text
+            typed = self.numbers_typed(e.numbers, exp, dims)
+            if typed is not None:
+                e.type = exp
+                e.typed = typed
+                return exp
+            # a mismatch somewhere: build the items and let the general check name it
         items = e.items
         if exp is None or exp is ANYTYPE or exp is ERROR_TYPE:
             if exp is None or exp is ANYTYPE:
@@ -440,6 +451,54 @@ class ExprChecker(Declarer):
             if type(it) is not ast.Aggregate:
                 self.expr(it)
         return exp
+
+    def numbers_typed(self, text: str, exp: RapidType | None, dims: list[int] | None
+                      ) -> tuple | None:
+        """What checking the aggregate of numbers `text` as `exp` (`dims`) would set, as
+        Aggregate.typed, when it finds no error; None when it would report one.
+
+        Only the shape of the text matters (brackets and commas: every leaf is a number, a
+        num), so the answer is memoized per shape and type: a module's robtargets all have
+        the shape [[,,],[,,,],[,,,],[,,,,,]]."""
+        shape = _NOT_SHAPE.sub("", text)
+        key = (shape, id(exp), tuple(dims) if dims else None)
+        hit = self._numbers_memo.get(key)
+        if hit is not None and hit[0] is exp:
+            return hit[1]
+        typed = self._typed_shape(_shape_items(shape), exp, dims)
+        self._numbers_memo[key] = (exp, typed)
+        return typed
+
+    def _typed_shape(self, shape: list, t: RapidType | None, dims: list[int] | None
+                     ) -> tuple | None:
+        """aggregate() over a shape (a list of items, None for a number) without reporting:
+        (t, (entry per item)) or None where aggregate() would report an error."""
+        if t is None or t is ANYTYPE or t is ERROR_TYPE:
+            return None
+        if dims:
+            n = dims[0]
+            if n > 0 and len(shape) != n:
+                return None
+            rest = dims[1:] or None
+            if rest:
+                entries = [None if it is None else self._typed_shape(it, t, rest) for it in shape]
+            else:
+                entries = [self._typed_item(it, t) for it in shape]
+        else:
+            b = t.base()
+            if not isinstance(b, RecordType) or len(shape) != len(b.fields):
+                return None
+            entries = [self._typed_item(it, ft) for it, (_n, ft) in zip(shape, b.fields, strict=True)]
+        if any(x is None for x in entries):
+            return None
+        return t, tuple(entries)
+
+    def _typed_item(self, item: list | None, t: RapidType) -> Any:
+        """expect(item, t) over a shape item: a number is a num (NumLit, or Unary - / + of one,
+        both typed num); a nested aggregate is aggregate(item, t)."""
+        if item is None:
+            return NUM if t is NUM or assignable(t, NUM) else None
+        return self._typed_shape(item, t, None)
 
     def _aggregate_expr(self, e: ast.Aggregate, exp) -> RapidType:
         return self.aggregate(e, exp, None)
@@ -527,6 +586,30 @@ class ExprChecker(Declarer):
 
     def call_func(self, e: ast.Call) -> RapidType:  # pragma: no cover - provided by CallChecker
         raise NotImplementedError
+
+
+#: what is not the shape of an aggregate of numbers: its numbers and blanks
+_NOT_SHAPE = re.compile(r"[^\[\],]+")
+
+
+def _shape_items(shape: str) -> list:
+    """The items of a shape ("[[,,],[,]]" -> [[None, None, None], [None, None]]): a number
+    stood wherever a "," or "]" follows "[" or ","."""
+    stack: list[list] = []
+    prev = ""
+    for ch in shape:
+        if ch == "[":
+            stack.append([])
+        else:
+            if prev == "[" or prev == ",":
+                stack[-1].append(None)
+            if ch == "]":
+                done = stack.pop()
+                if not stack:
+                    return done
+                stack[-1].append(done)
+        prev = ch
+    return stack[0] if stack else []
 
 
 def _is_record(t: RapidType | None) -> bool:

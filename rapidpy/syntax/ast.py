@@ -10,10 +10,14 @@ the style of starlark-go's resolver bindings. They are documented in rapidpy/che
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import re
+import threading
+from dataclasses import dataclass, field, fields
+from reprlib import recursive_repr
 from typing import Any, Literal
 
 from rapidpy.diagnostics import Position
+from rapidpy.syntax.lexer_util import decode_number
 
 Storage = Literal["VAR", "PERS", "CONST"]
 ParamMode = Literal["", "VAR", "PERS", "INOUT", "REF"]
@@ -24,37 +28,46 @@ def key(name: str) -> str:
     return name.lower()
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Node:
     pos: Position
+
+    @recursive_repr()
+    def __repr__(self) -> str:
+        """`Kind(field=value, ...)` as dataclasses write it, `...` for a node met again: one
+        method for every node class (dataclasses generating one per class made importing this
+        module a third slower)."""
+        shown = ", ".join(f"{f.name}={getattr(self, f.name)!r}"
+                          for f in fields(self) if f.repr)
+        return f"{type(self).__qualname__}({shown})"
 
 
 # ---------------------------------------------------------------- expressions
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Expr(Node):
     # --- filled by the checker ---
     type: Any = field(default=None, kw_only=True)  # rapidpy.types.RapidType of the value
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class NumLit(Expr):
     value: float
     text: str
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class StrLit(Expr):
     value: str  # escapes ("" and \hh) already decoded
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class BoolLit(Expr):
     value: bool
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Name(Expr):
     """A reference to data (variable, persistent, constant, parameter) by name."""
 
@@ -63,7 +76,7 @@ class Name(Expr):
     binding: Any = field(default=None, kw_only=True)  # rapidpy.check.binding.Binding
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Component(Expr):
     """`base.field` of a record."""
 
@@ -73,7 +86,7 @@ class Component(Expr):
     index: int = field(default=-1, kw_only=True)  # position of the field in the record
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Index(Expr):
     """`base{i}`, `base{i, j}`, `base{i, j, k}` (1-based)."""
 
@@ -81,7 +94,7 @@ class Index(Expr):
     indices: list[Expr]
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Call(Expr):
     """A function call `Name(args)`."""
 
@@ -92,37 +105,153 @@ class Call(Expr):
     bound: Any = field(default=None, kw_only=True)  # list[BoundArg | None], one per param
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Unary(Expr):
     op: str  # "NOT", "-", "+"
     operand: Expr
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Binary(Expr):
     op: str  # upper case: "+", "-", "*", "/", "DIV", "MOD", "<", "<=", "=", ">=", ">", "<>", "AND", "OR", "XOR"
     left: Expr
     right: Expr
 
 
-@dataclass(slots=True, eq=False)
 class Aggregate(Expr):
-    """`[e1, e2, ...]`: a record or array value. `numbers_only` (a hint for the checker, not
-    part of the value): True when the parser knows every leaf is a number literal (its NUMAGG
-    form, e.g. a robtarget), so no name, call or operator is inside."""
+    """`[e1, e2, ...]`: a record or array value.
 
-    items: list[Expr]
-    numbers_only: bool = field(default=False, kw_only=True, repr=False)
+    An aggregate of numbers on one line (the parser's NUMAGG token: robtargets, jointtargets
+    and their arrays) keeps its `numbers` text and builds its items (NumLit, Unary - / + of
+    NumLit, nested Aggregate nodes, all with positions) when they are first read. Most such
+    aggregates are only ever type-checked, which rapidpy.check does from the text's shape;
+    `typed` is what that check found (the types of the items), given to the items when they
+    are built. `numbers_only` (a hint, not part of the value): every leaf is a number literal,
+    so no name, call or operator is inside.
+    """
+
+    __slots__ = ("_items", "numbers", "numbers_only", "typed")
+    #: the fields iter_nodes and repr show (this class is not a dataclass: `items` is lazy)
+    node_fields = ("pos", "type", "items")
+
+    def __init__(self, pos: Position, items: list[Expr] | None, *, type: Any = None,  # noqa: A002
+                 numbers: str | None = None, numbers_only: bool = False) -> None:
+        self.pos = pos
+        self.type = type
+        self._items = items
+        self.numbers = numbers
+        self.numbers_only = numbers_only or numbers is not None
+        self.typed: Any = None
+
+    @property
+    def items(self) -> list[Expr]:
+        items = self._items
+        if items is None:
+            with _EXPAND_LOCK:
+                items = self._items
+                if items is None:
+                    items = self._items = expand_numbers(self.numbers or "[]", self.pos,
+                                                         self.typed)
+        return items
+
+    @items.setter
+    def items(self, value: list[Expr]) -> None:
+        self._items = value
+
+    @property
+    def expanded(self) -> bool:
+        """Have the items been built (always, unless this is an unread NUMAGG)?"""
+        return self._items is not None
+
+    @recursive_repr()
+    def __repr__(self) -> str:
+        return f"Aggregate(pos={self.pos!r}, type={self.type!r}, items={self.items!r})"
 
 
-@dataclass(slots=True, eq=False)
+_EXPAND_LOCK = threading.Lock()
+#: the parts of a NUMAGG text: a bracket, or what lies between two (numbers, commas, blanks)
+_AGG_RUN = re.compile(r"[\[\]]|[^\[\]]+")
+_RADIX = re.compile(r"0[xXoObB]")
+_BLANK = ("", " ", "\t")
+
+
+def expand_numbers(text: str, pos: Position, typed: Any = None) -> list[Expr]:
+    """The items of the aggregate of numbers `text` (already checked by the lexer) written at
+    `pos`: the nodes the general `[expr, ...]` form builds, with their positions. `typed`:
+    the checker's (type, (item types...)) for the aggregate, applied to the new nodes.
+
+    The text is cut at brackets by one regex, and each run of numbers between them at its
+    commas by str.split; decoded numbers are memoized (position data repeats 0, 1, 9E+09)."""
+    path, line, col0 = pos
+    new_tuple = tuple.__new__
+    numbers: dict[str, float] = {}
+    # decode_number only differs from float for 0x / 0o / 0b numbers
+    decode = decode_number if _RADIX.search(text) else float
+    stack: list[tuple[int, list]] = []
+    items: list = []
+    for m in _AGG_RUN.finditer(text):
+        run = m.group()
+        if run == "[":
+            stack.append((m.start(), items))
+            items = []
+        elif run == "]":
+            start, outer = stack.pop()
+            if not stack:  # the aggregate itself
+                break
+            node = Aggregate(new_tuple(Position, (path, line, col0 + start)), items,
+                             numbers_only=True)
+            outer.append(node)
+            items = outer
+        else:  # numbers, commas and blanks
+            col = col0 + m.start()
+            for part in run.split(","):
+                width = len(part) + 1
+                if part[:1] in _BLANK or part[-1:] in _BLANK:
+                    stripped = part.lstrip(" \t")
+                    col += len(part) - len(stripped)
+                    width -= len(part) - len(stripped)
+                    part = stripped.rstrip(" \t")
+                if part:
+                    first = part[0]
+                    if first == "-" or first == "+":
+                        digits = part[1:]
+                        value = numbers.get(digits)
+                        if value is None:
+                            value = numbers[digits] = decode(digits)
+                        num = NumLit(new_tuple(Position, (path, line, col + 1)), value, digits)
+                        items.append(Unary(new_tuple(Position, (path, line, col)), first, num))
+                    else:
+                        value = numbers.get(part)
+                        if value is None:
+                            value = numbers[part] = decode(part)
+                        items.append(NumLit(new_tuple(Position, (path, line, col)), value, part))
+                col += width
+    if typed is not None:
+        _give_types(items, typed)
+    return items
+
+
+def _give_types(items: list[Expr], typed: tuple) -> None:
+    """Set the types the checker found (`typed` = (type, (item entry, ...)), an entry being a
+    leaf's type or a nested aggregate's own `typed`) on freshly built items."""
+    for it, entry in zip(items, typed[1], strict=False):
+        if type(entry) is tuple:
+            it.type = entry[0]
+            _give_types(it.items, entry)
+        else:
+            it.type = entry
+            if type(it) is Unary:
+                it.operand.type = entry
+
+
+@dataclass(slots=True, eq=False, repr=False)
 class Placeholder(Expr):
     """An editor placeholder such as `<EXP>`, `<VAR>`, `<ID>`: legal text, never runnable."""
 
     kind: str  # "EXP", "VAR", "ARG", "SMT", "DIM", "TDN", "DDN", "RDN", "CSE", "EIT", "ID"
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Arg(Node):
     """One argument of a call.
 
@@ -142,18 +271,18 @@ class Arg(Node):
 # ---------------------------------------------------------------- statements
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Stmt(Node):
     pass
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Assign(Stmt):
     target: Expr  # Name, Component or Index
     value: Expr
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class ProcCall(Stmt):
     """`Name args;` or late binding `%expr% args;` (then name is None)."""
 
@@ -165,7 +294,7 @@ class ProcCall(Stmt):
     bound: Any = field(default=None, kw_only=True)  # list[BoundArg | None], one per param
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class If(Stmt):
     """IF/ELSEIF/ELSE; `compact` marks the one-line form `IF cond stmt;`."""
 
@@ -174,7 +303,7 @@ class If(Stmt):
     compact: bool = False
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class For(Stmt):
     var: str
     start: Expr
@@ -185,61 +314,61 @@ class For(Stmt):
     binding: Any = field(default=None, kw_only=True)  # Binding of the loop variable
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class While(Stmt):
     cond: Expr
     body: list[Stmt]
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Case(Node):
     values: list[Expr]
     body: list[Stmt]
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Test(Stmt):
     subject: Expr
     cases: list[Case]
     default: list[Stmt] | None = None
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Goto(Stmt):
     label: str
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Label(Stmt):
     name: str
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Return(Stmt):
     value: Expr | None = None
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Raise(Stmt):
     value: Expr | None = None
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Retry(Stmt):
     pass
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class TryNext(Stmt):
     pass
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Exit(Stmt):
     pass
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Connect(Stmt):
     """`CONNECT intno WITH trap;`"""
 
@@ -250,7 +379,7 @@ class Connect(Stmt):
     trap_target: Any = field(default=None, kw_only=True)  # RoutineSymbol of the TRAP
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class PlaceholderStmt(Stmt):
     """`<SMT>` standing for a statement."""
 
@@ -260,12 +389,12 @@ class PlaceholderStmt(Stmt):
 # ---------------------------------------------------------------- declarations
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class TypeRef(Node):
     name: str  # may also be a placeholder like "<TDN>"
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class DataDecl(Node):
     """`[LOCAL|TASK] VAR|PERS|CONST type name [{dims}] [:= init];`
 
@@ -285,27 +414,27 @@ class DataDecl(Node):
     symbol: Any = field(default=None, kw_only=True)  # rapidpy.check.binding.DataSymbol
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class RecordField(Node):
     type: TypeRef
     name: str
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class RecordDecl(Node):
     name: str
     fields: list[RecordField]
     local: bool = False
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class AliasDecl(Node):
     base: TypeRef
     name: str
     local: bool = False
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Param(Node):
     """One parameter: `[VAR|PERS|INOUT] type name [{*[,*[,*]]}]`; `optional` for `\\`."""
 
@@ -316,7 +445,7 @@ class Param(Node):
     dims: int = 0  # number of `*` in `{*,*}`
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class ParamGroup(Node):
     """A required parameter (one member) or an optional group of alternatives `\\a | b`."""
 
@@ -327,7 +456,7 @@ class ParamGroup(Node):
         return self.params[0].optional
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class ErrorHandler(Node):
     """`ERROR [(e1, e2, ...)]` and its statements; errnos None means "all errors"."""
 
@@ -335,7 +464,7 @@ class ErrorHandler(Node):
     body: list[Stmt]
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Routine(Node):
     """PROC, FUNC or TRAP with its local data, body and handlers."""
 
@@ -357,7 +486,7 @@ class Routine(Node):
 Decl = DataDecl | RecordDecl | AliasDecl | Routine
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Module(Node):
     """One module file; `text` is the exact source (for PERS write-back)."""
 
@@ -369,7 +498,7 @@ class Module(Node):
     header: str | None = None  # the `%%% ... %%%` header, if any
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class Signature(Node):
     """A built-in routine declared in stdlib/signatures/*.sig: `PROC name(params);` or
     `FUNC type name(params);` (no body; executed natively)."""
@@ -380,7 +509,7 @@ class Signature(Node):
     rtype: TypeRef | None = None
 
 
-@dataclass(slots=True, eq=False)
+@dataclass(slots=True, eq=False, repr=False)
 class SignatureFile(Node):
     path: str
     signatures: list[Signature]
@@ -405,7 +534,7 @@ def iter_nodes(node: Any):
         n = stack.pop()
         if isinstance(n, Node):
             yield n
-            for name in n.__dataclass_fields__:
+            for name in getattr(n, "node_fields", None) or n.__dataclass_fields__:
                 if name in _NOT_CHILDREN:
                     continue
                 stack.append(getattr(n, name))

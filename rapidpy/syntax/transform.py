@@ -9,8 +9,6 @@ priority puts it (see `binary`); the priority table is documented in grammar/rap
 
 from __future__ import annotations
 
-import re
-
 from rapidpy.diagnostics import Position, RapidSyntaxError
 from rapidpy.syntax import ast
 from rapidpy.syntax.lexer_util import LiteralError, decode_number, decode_string, init_span
@@ -28,10 +26,6 @@ OP_PREC = {  # the same by ast.Binary.op
 }
 NOT_PREC = 3
 REL_PREC = 4
-#: the runs of a NUMAGG token: a bracket, or what lies between two (numbers, commas, blanks)
-_AGG_RUN = re.compile(r"[\[\]]|[^\[\]]+")
-_BLANK = ("", " ", "\t")
-_RADIX = re.compile(r"0[xXoObB]")
 
 
 _new_tuple = tuple.__new__
@@ -412,59 +406,11 @@ class RapidTransformer:
         return ast.NumLit(make_position(self.path, line, col), value, text)
 
     def number_aggregate(self, c):
-        """A NUMAGG token (`[[1,2,3],[1,0,0,0]]` on one line): the Aggregate of NumLit (or
-        Unary - / + of NumLit) nodes the general `[expr, ...]` form builds, with positions.
-
-        The lexer has already checked the token's shape (grammar/rapid.lark), so it is only
-        cut: at brackets by one regex, and each run of numbers between them at its commas
-        by str.split (most numbers of a robtarget are in such runs)."""
+        """A NUMAGG token (`[[1,2,3],[1,0,0,0]]` on one line): an Aggregate that builds its
+        NumLit / Unary / Aggregate items from the text when they are first read (ast)."""
         tok = c[0]
-        text = tok.value
-        line, col0 = tok.line, tok.column
-        path = self.path
-        num_lit, aggregate, unary, new_tuple = ast.NumLit, ast.Aggregate, ast.Unary, _new_tuple
-        numbers = self.numbers
-        # decode_number only differs from float for 0x / 0o / 0b numbers
-        decode = decode_number if _RADIX.search(text) else float
-        stack: list[tuple[int, list]] = []
-        items: list = []
-        node = None
-        for m in _AGG_RUN.finditer(text):
-            run = m.group()
-            if run == "[":
-                stack.append((m.start(), items))
-                items = []
-            elif run == "]":
-                start, outer = stack.pop()
-                node = aggregate(new_tuple(Position, (path, line, col0 + start)), items)
-                node.numbers_only = True
-                outer.append(node)
-                items = outer
-            else:  # numbers, commas and blanks
-                col = col0 + m.start()
-                for part in run.split(","):
-                    width = len(part) + 1
-                    if part[:1] in _BLANK or part[-1:] in _BLANK:
-                        stripped = part.lstrip(" \t")
-                        col += len(part) - len(stripped)
-                        width -= len(part) - len(stripped)
-                        part = stripped.rstrip(" \t")
-                    if part:
-                        first = part[0]
-                        if first == "-" or first == "+":
-                            digits = part[1:]
-                            value = numbers.get(digits)
-                            if value is None:
-                                value = numbers[digits] = decode(digits)
-                            num = num_lit(new_tuple(Position, (path, line, col + 1)), value, digits)
-                            items.append(unary(new_tuple(Position, (path, line, col)), first, num))
-                        else:
-                            value = numbers.get(part)
-                            if value is None:
-                                value = numbers[part] = decode(part)
-                            items.append(num_lit(new_tuple(Position, (path, line, col)), value, part))
-                    col += width
-        return node
+        return ast.Aggregate(_new_tuple(Position, (self.path, tok.line, tok.column)), None,
+                             numbers=tok.value)
 
     def string(self, c):
         tok = c[0]
