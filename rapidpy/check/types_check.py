@@ -19,7 +19,6 @@ compiler to read the signal's value.
 
 from __future__ import annotations
 
-import re
 from typing import Any
 
 from rapidpy.check.binding import DataSymbol, RoutineSymbol
@@ -460,7 +459,7 @@ class ExprChecker(Declarer):
         Only the shape of the text matters (brackets and commas: every leaf is a number, a
         num), so the answer is memoized per shape and type: a module's robtargets all have
         the shape [[,,],[,,,],[,,,],[,,,,,]]."""
-        shape = _NOT_SHAPE.sub("", text)
+        shape = text.translate(_NOT_SHAPE)
         key = (shape, id(exp), tuple(dims) if dims else None)
         hit = self._numbers_memo.get(key)
         if hit is not None and hit[0] is exp:
@@ -588,8 +587,8 @@ class ExprChecker(Declarer):
         raise NotImplementedError
 
 
-#: what is not the shape of an aggregate of numbers: its numbers and blanks
-_NOT_SHAPE = re.compile(r"[^\[\],]+")
+#: what is not the shape of an aggregate of numbers (its numbers and blanks), for str.translate
+_NOT_SHAPE = str.maketrans("", "", "0123456789.+-eE \tabcdfABCDFxXoO")
 
 
 def _shape_items(shape: str) -> list:
