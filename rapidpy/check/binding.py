@@ -90,7 +90,7 @@ class RoutineSymbol:
     compiled: Any = None  # filled by the interpreter (the Python callable)
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class BoundArg:
     """The argument given for one parameter at a call site."""
 
