@@ -10,7 +10,7 @@ from pathlib import Path
 from types import ModuleType
 
 import peers
-from conftest import run_rapid, sio_rtp1, sio_tcp
+from rapid_runs import run_rapid, sio_rtp1, sio_tcp
 from test_conf_ltapp_client import STATUS_ERRORS, seam_model
 
 ERRORS = list(STATUS_ERRORS.values()) + ["SEN_TIMEOUT"]
