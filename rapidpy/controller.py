@@ -166,8 +166,12 @@ def run_tasks(setups: list[TaskSetup], args: argparse.Namespace, rep: Reporter,
     if config is not None:  # MOC.cfg's robot types, unless --robot TASK=... says otherwise
         from rapidpy.config.sys_cfg import robot_models
 
-        for name, model in robot_models(config, [s.info for s in setups]).items():
+        models, unmodelled = robot_models(config, [s.info for s in setups])
+        for name, model in models.items():
             by_task.setdefault(name.lower(), model)
+        for task, warning in unmodelled.items():
+            if task.lower() not in by_task:  # unless --robot TASK=... chose one
+                rep.diagnostic(warning)
     motion_tasks = [s for s in setups if s.info.motion_task]
     first = motion_tasks[0] if motion_tasks else None
     args.robot = by_task.get(first.info.name.lower(), plain) if first else plain

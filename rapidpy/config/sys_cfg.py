@@ -18,7 +18,7 @@ import re
 from pathlib import Path
 
 from rapidpy.config.cfg import CfgError, CfgFile, read_cfg
-from rapidpy.diagnostics import Diagnostic
+from rapidpy.diagnostics import Diagnostic, Position
 from rapidpy.interp.scheduler import TaskInfo
 
 TASK_TYPES = ("NORMAL", "STATIC", "SEMISTATIC")
@@ -77,29 +77,43 @@ _MODEL = re.compile(r"(?:^|_)(\d{3,4})(?:_|$)")
 KNOWN_MODELS = ("2600", "1600", "140")
 
 
-def robot_models(config: str | Path, tasks: list[TaskInfo]) -> dict[str, str]:
+def robot_models(config: str | Path, tasks: list[TaskInfo]
+                 ) -> tuple[dict[str, str], dict[str, Diagnostic]]:
     """{task name: robot model} for the motion tasks, from MOC.cfg's ROBOT -use_robot_type
     ("ROB1_2600_..." -> irb2600) and SYS.cfg's MECHANICAL_UNIT_GROUP -Robot (which robot a
-    task's -UseMechanicalUnitGroup holds; without it ROB_n belongs to the n-th motion task).
-    Types of models rapidpy has no kinematics for are left out (the default robot is used)."""
+    task's -UseMechanicalUnitGroup holds; without it ROB_n belongs to the n-th motion task),
+    and {task name: warning} (at the -use_robot_type of MOC.cfg) for each motion task whose
+    robot type rapidpy has no kinematics for: that task gets the default robot."""
     folder = Path(config)
     if not folder.is_dir():
-        return {}
+        return {}, {}
     files = {p.name.lower(): p for p in folder.iterdir() if p.is_file()}
     models: dict[str, str] = {}
+    unknown: dict[str, tuple[str, Position]] = {}
     if "moc.cfg" in files:
         for inst in read_cfg(files["moc.cfg"], strict=False).instances("ROBOT"):
-            m = _MODEL.search(str(inst.get("use_robot_type", "") or ""))
+            rtype = str(inst.get("use_robot_type", "") or "")
+            name = str(inst.get("name", "")).lower()
+            m = _MODEL.search(rtype)
             if m and m.group(1) in KNOWN_MODELS:
-                models[str(inst.get("name", "")).lower()] = f"irb{m.group(1)}"
+                models[name] = f"irb{m.group(1)}"
+            elif rtype:
+                unknown[name] = (rtype, inst.position_of("use_robot_type"))
     group_robot: dict[str, str] = {}
     if "sys.cfg" in files:
         for inst in read_cfg(files["sys.cfg"], strict=False).instances("MECHANICAL_UNIT_GROUP"):
             group_robot[str(inst.get("Name", "")).lower()] = str(inst.get("Robot", "")).lower()
     out: dict[str, str] = {}
+    warnings: dict[str, Diagnostic] = {}
     motion = [t for t in tasks if t.motion_task]
     for n, t in enumerate(motion, start=1):
         robot = group_robot.get((t.mech_group or "").lower()) or f"rob_{n}"
         if robot in models:
             out[t.name] = models[robot]
-    return out
+        elif robot in unknown:
+            rtype, pos = unknown[robot]
+            warnings[t.name] = Diagnostic(
+                "warning", pos, f"robot type {rtype} of task {t.name}: rapidpy has no model of "
+                f"it (it has irb{', irb'.join(KNOWN_MODELS)}); the task runs the default robot "
+                f"unless --robot {t.name}=NAME|URDF names one")
+    return out, warnings

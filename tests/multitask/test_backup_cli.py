@@ -239,3 +239,28 @@ ENDMODULE
     single.write_text(move, encoding="utf-8")
     s = rapidpy("run", str(single), "--robot", "irb1600")
     assert r.stdout == s.stdout
+
+
+def test_an_unmodelled_robot_type_is_named_and_the_default_robot_runs(tmp_path) -> None:
+    move = """MODULE A
+PROC main()
+    MoveAbsJ [[0,10,20,0,30,0],[9E9,9E9,9E9,9E9,9E9,9E9]], v1000, fine, tool0;
+    TPWrite "x " \\Num:=CRobT(\\Tool:=tool0).trans.x;
+ENDPROC
+ENDMODULE
+"""
+    backup = make_backup(tmp_path / "bk", [("T_ROB1", '-Type "NORMAL" -MotionTask', {"A.mod": move})])
+    (backup / "SYSPAR" / "MOC.cfg").write_text(
+        'MOC:CFG_1.0:6:0::\n#\nROBOT:\n\n      -name "ROB_1" -use_robot_type "ROB1_1200_0.9_5_TypeB"\n',
+        encoding="utf-8")
+    r = rapidpy("run", str(backup))
+    assert r.returncode == 0, r.stderr
+    moc = backup / "SYSPAR" / "MOC.cfg"
+    assert f"{moc}:5:" in r.stderr and "warning" in r.stderr
+    assert "robot type ROB1_1200_0.9_5_TypeB of task T_ROB1: rapidpy has no model of it" in r.stderr
+    single = tmp_path / "single.mod"
+    single.write_text(move, encoding="utf-8")
+    assert r.stdout == rapidpy("run", str(single)).stdout  # the default robot (irb2600)
+    chosen = rapidpy("run", str(backup), "--robot", "T_ROB1=irb140")
+    assert chosen.returncode == 0 and "no model" not in chosen.stderr
+    assert chosen.stdout == rapidpy("run", str(single), "--robot", "irb140").stdout
