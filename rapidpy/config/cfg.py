@@ -251,6 +251,10 @@ def _snippet(chars: list[tuple[str, int, int]], i: int) -> str:
     return "".join(c[0] for c in chars[i : i + 20]).strip()
 
 
+#: the first line of a RAPID module (given where a .cfg file belongs)
+_RAPID_START = re.compile(r"(?:%%%|MODULE\s)", re.IGNORECASE)
+
+
 def parse_cfg(text: str, path: str = "<string>", *, strict: bool = True) -> CfgFile:
     """Parse .cfg text; with `strict`, raise CfgError when there is any error."""
     SourceCache.register(path, text)
@@ -265,8 +269,11 @@ def parse_cfg(text: str, path: str = "<string>", *, strict: bool = True) -> CfgF
     head = lines[first].strip()
     m = _HEADER.match(head)
     if not m:
+        what = ("a RAPID module, not a configuration file (--config takes a folder of .cfg "
+                "files or one .cfg file): " if _RAPID_START.match(head) else "")
         diags.append(Diagnostic("error", Position(path, first + 1, 1),
-                                f"expected a header like 'SIO:CFG_1.0:6:1::', found {head[:40]!r}"))
+                                f"{what}expected a header like 'SIO:CFG_1.0:6:1::', found "
+                                f"{head[:40]!r}"))
         return _finish(cfg, strict)
     cfg.topic, cfg.header = m.group("topic").upper(), head
     if cfg.topic not in KNOWN_TOPICS:

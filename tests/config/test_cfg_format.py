@@ -95,6 +95,8 @@ def test_writer_quotes_what_was_quoted():
     [
         ("COM_TRP:\n  -Name \"x\"\n", 1, 1, "expected a header like 'SIO:CFG_1.0:6:1::'"),
         ("", 1, 1, "empty file"),
+        ("\nMODULE Main\nENDMODULE\n", 2, 1, "a RAPID module, not a configuration file"),
+        ("%%%\n  VERSION:1\n%%%\nMODULE Main\n", 1, 1, "a RAPID module, not a configuration file"),
         ("SIO:CFG_1.0:6:1::\n  -Name \"x\"\n", 2, 3, "attribute line before any type line"),
         ("SIO:CFG_1.0:6:1::\n#\nCOM_TRP:\n  -Name \"x\" Type \"y\"\n", 4, 13,
          "expected an attribute like '-Name \"value\"'"),
