@@ -158,6 +158,7 @@ def run_tasks(setups: list[TaskSetup], args: argparse.Namespace, rep: Reporter,
     from rapidpy.builtins.sockets import close_all as close_sockets
     from rapidpy.interp import Task
     from rapidpy.io.service import start_io
+    from rapidpy.io.system_outputs import system_outputs_of
     from rapidpy.motion.rapid_bridge import MotionBridge, finish_motion
     from rapidpy.persist import snapshot_pers, write_back_pers
 
@@ -216,6 +217,12 @@ def run_tasks(setups: list[TaskSetup], args: argparse.Namespace, rep: Reporter,
         if "sensors" in common and first_bridge is not None:
             common["sensors"].follow_tcp(first_bridge.tcp_world)
         snapshots = [snapshot_pers(t.program, t) for t in tasks]
+        outputs = system_outputs_of(common)
+        if outputs is not None:
+            for n, s in enumerate(motion_tasks, start=1):
+                outputs.follow_robot(n, bridges[s.info.name])
+            outputs.start_run([s.info.name for s in setups])
+            sched.on_task_end = lambda r: outputs.task_stopped(r.info.name, r.error is not None)
         try:
             sched.run()
         except KeyboardInterrupt as exc:
@@ -225,6 +232,8 @@ def run_tasks(setups: list[TaskSetup], args: argparse.Namespace, rep: Reporter,
             status = host.status
         if stops is not None:
             stops.shield()
+        if outputs is not None:
+            outputs.run_ended()
         for r in sched.runners:
             sched._subscribe(r)
             if r.error is not None:

@@ -26,7 +26,9 @@ import numpy as np
 from rapidpy.diagnostics import Diagnostic
 from rapidpy.errors import RapidError
 from rapidpy.interp import Task, TaskStopped
+from rapidpy.builtins.multitask import task_name
 from rapidpy.interp.errors_rt import Abort
+from rapidpy.io.system_outputs import system_outputs_of
 
 from .results import Event, Result, Trace, from_python, numeric_array, to_python
 from .services import build_services, close_services, connect_services
@@ -143,6 +145,9 @@ class Run:
                                  services=self.services)
             self.task.events = _TimedEvents(self.task.clock)
             connect_services(self.task, self.services)
+            outputs = system_outputs_of(self.services)
+            if outputs is not None:
+                outputs.follow_robot(1, self.services["motion"])
             if options.record_trace:
                 self.services["motion"].service.add_listener(self._blocks.append)
             if options.max_time is not None:
@@ -305,7 +310,18 @@ class Run:
             return self._finish(payload)
 
     def _execute(self) -> tuple[str, RapidError | None, str]:
-        """Call the entry routine; (status, error, reason)."""
+        """Call the entry routine, the system outputs following; (status, error, reason)."""
+        outputs = system_outputs_of(self.services)
+        name = task_name(self.task)
+        if outputs is not None:
+            outputs.start_run([name])
+        outcome = self._call_entry()
+        if outputs is not None:
+            outputs.task_stopped(name, error=outcome[1] is not None)
+            outputs.run_ended()
+        return outcome
+
+    def _call_entry(self) -> tuple[str, RapidError | None, str]:
         try:
             self.task.run(self.options.entry)
         except TaskStopped as stop:

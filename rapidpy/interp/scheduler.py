@@ -122,6 +122,8 @@ class Scheduler:
         self.shared: dict[str, Any] = {}
         self.barriers: dict[str, dict[str, Any]] = {}
         self.stopping = ""
+        # called in the ending task's thread (holding the lock) when a task's program ended
+        self.on_task_end: Callable[[Runner], None] | None = None
 
     # ------------------------------------------------------------------ set-up
 
@@ -388,6 +390,8 @@ class Scheduler:
                 r.ended = True
                 self._sleeping.pop(r, None)
                 self._io.discard(r)
+                if self.on_task_end is not None:
+                    self.on_task_end(r)
                 self._release(r)
                 self._after_end(r)
 

@@ -27,6 +27,9 @@ group actor being its complement within its bits. Rules, each an error at the fi
 the attribute concerned: the signals exist and are digital or group (not mixed, not analog);
 ActN needs OperN-1 (AND or OR) and no gaps; a signal is the result of at most one
 cross-connection; no loops; chains at most 20 deep; at most 300 cross-connections.
+
+System outputs (SYSSIG_OUT, -Status -Signal [-Arg1 unit] [-Arg2 task]): the controller drives
+the output -Signal from its state; rapidpy.io.system_outputs checks and drives them.
 """
 
 from __future__ import annotations
@@ -42,6 +45,7 @@ from typing import Any
 from rapidpy.config.cfg import CfgError, CfgFile, CfgInstance, Config, load_config_dir, read_cfg
 from rapidpy.diagnostics import Diagnostic, Position
 from rapidpy.io.signals import KINDS, TYPE_NAMES, IOSystem
+from rapidpy.io.system_outputs import SystemOutput, read_system_outputs
 
 __all__ = [
     "MAX_ACTORS",
@@ -148,6 +152,7 @@ class EioConfig:
 
     signals: dict[str, EioSignal] = field(default_factory=dict)
     crosses: list[CrossConnection] = field(default_factory=list)
+    system_outputs: list[SystemOutput] = field(default_factory=list)
     diagnostics: list[Diagnostic] = field(default_factory=list)
     present: bool = False  # an EIO topic file was found
 
@@ -474,6 +479,7 @@ def eio_from_config(config: Config | CfgFile) -> EioConfig:
         if c is not None:
             crosses.append(c)
     eio.crosses = _check_graph(crosses, diags)
+    eio.system_outputs = read_system_outputs(types.get("SYSSIG_OUT", []), eio.signals, diags)
     errors = [d for d in diags if d.severity == "error"]
     if errors:
         raise EioConfigError(errors)

@@ -27,6 +27,7 @@ from rapidpy.diagnostics import Diagnostic, Position
 from rapidpy.io.eio import EioConfig, build_io, load_eio, predefined_signals
 from rapidpy.io.script import IoScript, IoScriptError, apply_script, read_script
 from rapidpy.io.signals import TYPE_NAMES, IOSystem, get_io
+from rapidpy.io.system_outputs import SystemOutputs
 
 __all__ = ["IOService", "declared_signals", "io_service_from_args", "start_io"]
 
@@ -35,12 +36,14 @@ class IOService(IOSystem):
     """The run's IOSystem built from EIO.cfg, with the input script to start with the task.
 
     `eio` is the checked configuration, `diagnostics` its warnings (for the front end to
-    show), `script` the parsed `--io` file or None."""
+    show), `script` the parsed `--io` file or None, `system_outputs` the SYSSIG_OUT signals
+    the run drives (rapidpy.io.system_outputs)."""
 
     def __init__(self, eio: EioConfig | None = None, script: IoScript | None = None) -> None:
         super().__init__()
         self.eio = eio
         self.script = script
+        self.system_outputs = SystemOutputs(eio.system_outputs if eio is not None else [], self)
         self.diagnostics: list[Diagnostic] = list(eio.warnings) if eio is not None else []
         self._started = False
 

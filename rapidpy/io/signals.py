@@ -112,6 +112,7 @@ class IOSystem:
         self._stopped_units: set[str] = set()
         self.pulse_base: dict[str, float] = {}  # value a running PulseDO returns to
         self.scheduler: Callable[[float, Callable[[], None]], Any] | None = None
+        self._on_read: dict[str, Callable[[], None]] = {}
 
     # ------------------------------------------------------------ configuration
     def define(self, name: str, kind: str, **attrs: Any) -> SignalDef:
@@ -195,7 +196,15 @@ class IOSystem:
     def value(self, name: str) -> float:
         """Current value of signal `name` (after applying changes that fell due)."""
         self.poll()
+        refresh = self._on_read.get(name.lower()) if self._on_read else None
+        if refresh is not None:
+            refresh()
         return self.resolve(name).value
+
+    def on_read(self, name: str, refresh: Callable[[], None]) -> None:
+        """Call `refresh()` before every read of signal `name` (a system output the motion
+        drives: the robot is brought up to the reading instant first)."""
+        self._on_read[name.lower()] = refresh
 
     def write(self, name: str, value: float) -> None:
         """Program write to an output: cancels that signal's pending delayed changes."""
