@@ -23,10 +23,10 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from rapidpy.builtins.multitask import task_name
 from rapidpy.diagnostics import Diagnostic
 from rapidpy.errors import RapidError
 from rapidpy.interp import Task, TaskStopped
-from rapidpy.builtins.multitask import task_name
 from rapidpy.interp.errors_rt import Abort
 from rapidpy.io.system_outputs import system_outputs_of
 
