@@ -52,7 +52,7 @@ ALIASES = {"motorson": "MotorOn", "motorsoff": "MotorOff", "motoronstate": "MotO
            "executionerror": "Error", "mechunitnotmove": "MechUnitNotMoving",
            "tcpspeedsignal": "TCPSpeed"}
 _BY_KEY = {s.lower(): s for s in SIMULATED} | ALIASES
-ATTRS = frozenset({"status", "signal", "arg1", "arg2", "arg3", "arg4"})
+ATTRS = frozenset({"status", "signal"} | {f"arg{k}" for k in range(1, 9)})  # Arg3.. unused
 MOVE_EPS = 1e-7  # degrees: a joint that changes more between two samples moves
 SPEED_STEP = 0.001  # m/s: TCPSpeed resolution (changes below it are not driven)
 
