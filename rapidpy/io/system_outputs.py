@@ -29,12 +29,13 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass
-from typing import Any
-
-import numpy as np
+from typing import TYPE_CHECKING, Any
 
 from rapidpy.config.cfg import CfgInstance
 from rapidpy.diagnostics import Diagnostic, Position
+
+if TYPE_CHECKING:
+    import numpy as np
 
 __all__ = ["CONSTANT", "SystemOutput", "SystemOutputs", "canonical_status",
            "read_system_outputs", "system_outputs_of"]
@@ -222,6 +223,8 @@ class _RobotFollower:
             self._refreshing = False
 
     def block(self, block: Any) -> None:
+        import numpy as np  # here: EIO.cfg is read by `check` too, which needs no numpy
+
         n = len(block)
         if not n:
             return
