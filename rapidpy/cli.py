@@ -4,10 +4,11 @@ stdout carries only what the program writes to the FlexPendant (one line per TPW
 can be piped and compared; diagnostics, event-log messages and errors go to stderr, with
 colour on a terminal and plain text when piped.
 
-Exit codes (docs/exit-status.md): 0 normal end (or a clean check), 1 an unhandled RAPID
-error or check errors, 2 a load error (syntax, missing file, a limit) or bad usage, 3 the
-program ended but its PERS values could not be written back, 128 + N stopped by signal N
-(130 SIGINT/Ctrl-C, 143 SIGTERM, 129 SIGHUP; PERS values are written back first).
+Exit codes (docs/exit-status.md, rapidpy.exit_status): 0 normal end (or a clean check), 1 an
+unhandled RAPID error or check errors, 2 a load error (syntax, missing file, a limit) or bad
+usage, 3 the program ended but its PERS values could not be written back, 4 the run reached
+`--max-time`, 128 + N stopped by signal N (130 SIGINT/Ctrl-C, 143 SIGTERM, 129 SIGHUP; PERS
+values are written back first).
 """
 
 from __future__ import annotations
@@ -20,9 +21,8 @@ from pathlib import Path
 from typing import NoReturn
 
 from rapidpy.console import TOO_DEEP, Reporter
+from rapidpy.exit_status import EXIT_ERROR, EXIT_LOAD, EXIT_OK, EXIT_PERS, EXIT_TIMEOUT
 from rapidpy.signals_stop import StopSignals, as_host_stop, signal_name
-
-EXIT_OK, EXIT_ERROR, EXIT_LOAD, EXIT_PERS = 0, 1, 2, 3
 
 
 def _add_run(sub: argparse._SubParsersAction) -> None:
@@ -32,6 +32,8 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--home", metavar="DIR", help="HOME: directory for file I/O (default: the first file's folder)")
     p.add_argument("--no-persist", action="store_true", help="do not write PERS values back into the module files")
     p.add_argument("--realtime", action="store_true", help="pace simulated time to the wall clock")
+    p.add_argument("--max-time", type=_seconds, metavar="SECONDS",
+                   help="stop the program after this much simulated time (exit status 4)")
     _add_config_options(p)
     p.add_argument("--io", metavar="FILE", help="input script: input signal changes in simulated time (needs --config)")
     _add_sensor_options(p)
@@ -43,6 +45,17 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
                    help="draw the programmed points, the TCP path and the corners "
                         "(needs matplotlib: pip install 'rapidpy-sim[plot]')")
     p.set_defaults(func=cmd_run)
+
+
+def _seconds(text: str) -> float:
+    """A --max-time value: a positive number of seconds."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number of seconds: {text!r}") from None
+    if not value > 0 or value == float("inf"):
+        raise argparse.ArgumentTypeError(f"must be a positive number of seconds: {text!r}")
+    return value
 
 
 def _add_sensor_options(p: argparse.ArgumentParser) -> None:
@@ -256,7 +269,7 @@ def cmd_run(args: argparse.Namespace, rep: Reporter, stops: StopSignals | None =
             home=args.home, realtime=args.realtime, io=args.io, robot=args.robot,
             trace=args.trace, plot=args.plot, sim=args.sim, serial=args.serial, seam=args.seam,
             persist=not args.no_persist, progress=None, record_trace=False,
-            on_stop=stops.shield)
+            on_stop=stops.shield, max_time=args.max_time)
     except LoadError as err:  # also routines beyond the host's limits (rapidpy.limits)
         for d in err.diagnostics:
             rep.diagnostic(d)
@@ -270,6 +283,9 @@ def cmd_run(args: argparse.Namespace, rep: Reporter, stops: StopSignals | None =
         host = as_host_stop(run.interrupt or KeyboardInterrupt())
         rep.event(f"program stopped by {host.name}" + (" (Ctrl-C)" if host.signum == 2 else ""))
         status = host.status
+    elif result.status == "timeout":
+        rep.event(f"program stopped: {result.reason}")
+        status = EXIT_TIMEOUT
     elif result.reason:
         rep.event(result.reason)
     for path, message in result.persist_failures:

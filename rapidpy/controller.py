@@ -19,10 +19,9 @@ from pathlib import Path
 from typing import Any
 
 from rapidpy.console import Reporter
+from rapidpy.exit_status import EXIT_ERROR, EXIT_LOAD, EXIT_OK, EXIT_PERS, EXIT_TIMEOUT
 from rapidpy.interp.scheduler import Scheduler, TaskInfo
 from rapidpy.signals_stop import StopSignals, as_host_stop, signal_name
-
-EXIT_OK, EXIT_ERROR, EXIT_LOAD, EXIT_PERS = 0, 1, 2, 3  # as rapidpy.cli (docs/exit-status.md)
 
 
 @dataclass
@@ -193,7 +192,7 @@ def run_tasks(setups: list[TaskSetup], args: argparse.Namespace, rep: Reporter,
             robot = by_task.get(s.info.name.lower())
             bridges[s.info.name] = first_bridge if s is first else MotionBridge(
                 robot or plain or None, realtime=bool(args.realtime))
-        sched = Scheduler(realtime=bool(args.realtime))
+        sched = Scheduler(realtime=bool(args.realtime), max_time=getattr(args, "max_time", None))
         for s, program in zip(setups, programs, strict=True):
             services = dict(common)
             bridge = bridges.get(s.info.name) or _reader_of(s.info, setups, bridges)
@@ -242,6 +241,9 @@ def run_tasks(setups: list[TaskSetup], args: argparse.Namespace, rep: Reporter,
                 status = EXIT_ERROR
             elif r.reason and r.reason != r.killed:
                 rep.event(f"task {r.info.name}: {r.reason}")
+        if sched.timed_out and status == EXIT_OK:
+            rep.event(f"program stopped: {sched.stopping}")
+            status = EXIT_TIMEOUT
         for bridge in {id(b): b for b in bridges.values()}.values():
             finish_motion(bridge, complete=status == EXIT_OK)
         for task in tasks:

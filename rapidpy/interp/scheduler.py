@@ -107,8 +107,11 @@ class TaskClock(SimClock):
 class Scheduler:
     """Runs `Task`s together (see module docstring). `add(task, info)` each, then `run()`."""
 
-    def __init__(self, *, realtime: bool = False) -> None:
+    def __init__(self, *, realtime: bool = False, max_time: float | None = None) -> None:
         self.realtime = realtime
+        #: the simulated-time limit (`--max-time`): every task is stopped when time reaches it
+        self.max_ticks = None if max_time is None else round(max_time * TICKS_PER_SECOND)
+        self.timed_out = False
         self.runners: list[Runner] = []
         self.ticks = 0
         self._cond = threading.Condition(threading.RLock())
@@ -201,6 +204,18 @@ class Scheduler:
         self._hand_on()
         self._cond.notify_all()
 
+    def _past_limit(self, at: int) -> bool:
+        """Would time move beyond the --max-time limit to reach tick `at`? Then time stops at
+        the limit and every task is stopped there (True)."""
+        limit = self.max_ticks
+        if limit is None or self.stopping or at < limit or (at == limit and self.ticks < at):
+            return False
+        self.ticks = max(self.ticks, limit)
+        self.timed_out = True
+        self.stop_all(f"the simulated time limit of {limit / TICKS_PER_SECOND:g} s was "
+                      "reached before the program ended")
+        return True
+
     def _hand_on(self) -> None:
         """The turn is free: give it to the next task now when that needs no waiting (the
         dispatcher thread does the rest: pacing to the wall clock, the end of the run)."""
@@ -213,6 +228,8 @@ class Scheduler:
 
     def _wake_due(self, at: int) -> None:
         """Move time to tick `at` and make every task due by then ready (in wait order)."""
+        if self._past_limit(at):
+            return
         if at > self.ticks and not (self._io or self.realtime):
             self._anchor = None  # time jumped: pacing to the wall starts afresh from here
         self.ticks = max(self.ticks, at)
@@ -345,6 +362,8 @@ class Scheduler:
 
     def _advance_time(self) -> None:
         due = min(self._sleeping.values(), default=None)
+        if self._past_limit(self.ticks):  # time follows the wall clock (I/O waits, realtime)
+            return
         if self._io or self.realtime:
             if self._anchor is None:
                 self._anchor = (time.monotonic(), self.ticks)

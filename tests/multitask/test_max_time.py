@@ -1,0 +1,70 @@
+"""`rapidpy run --max-time SECONDS`: a program that would wait forever (as a controller does)
+is stopped at that much simulated time, with its PERS written back, and exit status 4."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from task_helpers import make_backup, rapidpy
+
+WAITS = """MODULE W
+PERS num ticks := 0;
+PROC main()
+    VAR num never := 0;
+    TPWrite "before";
+    ticks := 7;
+    WaitUntil never = 1;
+    TPWrite "after";
+ENDPROC
+ENDMODULE
+"""
+
+
+def test_a_single_file_run_stops_at_the_limit(tmp_path: Path) -> None:
+    mod = tmp_path / "w.mod"
+    mod.write_text(WAITS, encoding="utf-8")
+    r = rapidpy("run", str(mod), "--max-time", "3")
+    assert r.returncode == 4, r.stderr
+    assert r.stdout == "before\n"
+    assert "the simulated time limit of 3 s was reached before the program ended" in r.stderr
+    assert "PERS num ticks := 7;" in mod.read_text(encoding="utf-8")  # written back
+
+
+def test_a_program_that_ends_in_time_is_not_affected(tmp_path: Path) -> None:
+    mod = tmp_path / "ok.mod"
+    mod.write_text('MODULE O\nPROC main()\n  WaitTime 2;\n  TPWrite "done";\nENDPROC\nENDMODULE\n',
+                   encoding="utf-8")
+    r = rapidpy("run", str(mod), "--no-persist", "--max-time", "2.5")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == "done\n"
+
+
+def test_a_backup_stops_every_task_at_the_limit(tmp_path: Path) -> None:
+    clock = """MODULE C
+PROC main()
+    WHILE TRUE DO
+        WaitTime 1;
+        TPWrite "tick";
+    ENDWHILE
+ENDPROC
+ENDMODULE
+"""
+    backup = make_backup(tmp_path / "bk", [
+        ("T_ROB1", '-Type "NORMAL" -MotionTask', {"W.mod": WAITS}),
+        ("T_CLOCK", '-Type "NORMAL"', {"C.mod": clock}),
+    ])
+    r = rapidpy("run", str(backup), "--max-time", "3.5")
+    assert r.returncode == 4, r.stderr
+    assert r.stdout.splitlines() == ["before", "tick", "tick", "tick"]  # at 1, 2 and 3 s
+    assert "the simulated time limit of 3.5 s was reached" in r.stderr
+    w = backup / "RAPID" / "TASK1" / "PROGMOD" / "W.mod"
+    assert "PERS num ticks := 7;" in w.read_text(encoding="utf-8")
+
+
+def test_the_limit_must_be_a_positive_number(tmp_path: Path) -> None:
+    mod = tmp_path / "w.mod"
+    mod.write_text(WAITS, encoding="utf-8")
+    for bad in ("0", "-1", "soon", "inf"):
+        r = rapidpy("run", str(mod), "--max-time", bad)
+        assert r.returncode == 2
+        assert "--max-time" in r.stderr and "Traceback" not in r.stderr
