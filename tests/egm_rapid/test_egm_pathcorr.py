@@ -105,8 +105,11 @@ def test_ten_percent_packet_loss_keeps_the_path_smooth(tmp_path):
     m = _moving_along_y(tr)
     dx = np.abs(np.diff(tr["x"][m]))
     # 0.02 mm per mm at 100 mm/s and 4 ms samples is 0.008 mm per sample; a lost message
-    # holds the value one period (8 ms) and ramps on: no step larger than a few samples' worth
-    assert dx.max() < 0.05
+    # holds the value one period (8 ms) and ramps on. The peer is a thread of this process:
+    # on a loaded machine an answer can also come a few periods late (one step of 0.056 mm,
+    # 7 samples' worth, was seen under load), but the path never falls back by the whole
+    # correction (2 to 10 mm here): no step beyond 12 samples' worth
+    assert dx.max() < 0.1
     expected = 900 + 0.02 * (tr["y"][m] + 100)
     assert np.abs(tr["x"][m] - expected).max() < 0.5
 
