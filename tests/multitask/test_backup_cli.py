@@ -219,8 +219,7 @@ def test_read_backup_takes_names_from_sys_cfg_and_order_from_backinfo(tmp_path) 
     assert [f.name for f in b.tasks[0].files] == ["user.sys", "A.mod", "Z.mod"]  # SYSMOD first
 
 
-def test_moc_cfg_robot_type_chooses_the_robot_of_a_motion_task(tmp_path) -> None:
-    move = """MODULE A
+MOVE = """MODULE A
 PROC main()
     VAR robtarget p;
     MoveAbsJ [[0,10,20,0,30,0],[9E9,9E9,9E9,9E9,9E9,9E9]], v1000, fine, tool0;
@@ -229,37 +228,33 @@ PROC main()
 ENDPROC
 ENDMODULE
 """
-    backup = make_backup(tmp_path / "bk", [("T_ROB1", '-Type "NORMAL" -MotionTask', {"A.mod": move})])
+
+
+def _robot_backup(tmp_path: Path, robot_type: str) -> tuple[Path, Path]:
+    """A one-task backup whose MOC.cfg gives ROB_1 `robot_type`, and MOVE as a single file."""
+    backup = make_backup(tmp_path / "bk", [("T_ROB1", '-Type "NORMAL" -MotionTask', {"A.mod": MOVE})])
     (backup / "SYSPAR" / "MOC.cfg").write_text(
-        'MOC:CFG_1.0:6:0::\n#\nROBOT:\n\n      -name "ROB_1" -use_robot_type "ROB1_1600_1.2_6"\n',
+        f'MOC:CFG_1.0:6:0::\n#\nROBOT:\n\n      -name "ROB_1" -use_robot_type "{robot_type}"\n',
         encoding="utf-8")
+    single = tmp_path / "single.mod"
+    single.write_text(MOVE, encoding="utf-8")
+    return backup, single
+
+
+def test_moc_cfg_robot_type_chooses_the_robot_of_a_motion_task(tmp_path) -> None:
+    backup, single = _robot_backup(tmp_path, "ROB1_1600_1.2_6")
     r = rapidpy("run", str(backup))
     assert r.returncode == 0, r.stderr
-    single = tmp_path / "single.mod"
-    single.write_text(move, encoding="utf-8")
-    s = rapidpy("run", str(single), "--robot", "irb1600")
-    assert r.stdout == s.stdout
+    assert r.stdout == rapidpy("run", str(single), "--robot", "irb1600").stdout
 
 
 def test_an_unmodelled_robot_type_is_named_and_the_default_robot_runs(tmp_path) -> None:
-    move = """MODULE A
-PROC main()
-    MoveAbsJ [[0,10,20,0,30,0],[9E9,9E9,9E9,9E9,9E9,9E9]], v1000, fine, tool0;
-    TPWrite "x " \\Num:=CRobT(\\Tool:=tool0).trans.x;
-ENDPROC
-ENDMODULE
-"""
-    backup = make_backup(tmp_path / "bk", [("T_ROB1", '-Type "NORMAL" -MotionTask', {"A.mod": move})])
-    (backup / "SYSPAR" / "MOC.cfg").write_text(
-        'MOC:CFG_1.0:6:0::\n#\nROBOT:\n\n      -name "ROB_1" -use_robot_type "ROB1_1200_0.9_5_TypeB"\n',
-        encoding="utf-8")
+    backup, single = _robot_backup(tmp_path, "ROB1_1200_0.9_5_TypeB")
     r = rapidpy("run", str(backup))
     assert r.returncode == 0, r.stderr
     moc = backup / "SYSPAR" / "MOC.cfg"
     assert f"{moc}:5:" in r.stderr and "warning" in r.stderr
     assert "robot type ROB1_1200_0.9_5_TypeB of task T_ROB1: rapidpy has no model of it" in r.stderr
-    single = tmp_path / "single.mod"
-    single.write_text(move, encoding="utf-8")
     assert r.stdout == rapidpy("run", str(single)).stdout  # the default robot (irb2600)
     chosen = rapidpy("run", str(backup), "--robot", "T_ROB1=irb140")
     assert chosen.returncode == 0 and "no model" not in chosen.stderr
