@@ -218,8 +218,10 @@ def run_tasks(setups: list[TaskSetup], args: argparse.Namespace, rep: Reporter,
         snapshots = [snapshot_pers(t.program, t) for t in tasks]
         outputs = system_outputs_of(common)
         if outputs is not None:
-            for n, s in enumerate(motion_tasks, start=1):
-                outputs.follow_robot(n, bridges[s.info.name])
+            from rapidpy.config.sys_cfg import task_robots
+
+            for task, robot in task_robots(config, [s.info for s in setups]).items():
+                outputs.follow_robot(robot, bridges[task])
             outputs.start_run([s.info.name for s in setups])
             sched.on_task_end = lambda r: outputs.task_stopped(r.info.name, r.error is not None)
         try:

@@ -147,7 +147,7 @@ class Run:
             connect_services(self.task, self.services)
             outputs = system_outputs_of(self.services)
             if outputs is not None:
-                outputs.follow_robot(1, self.services["motion"])
+                outputs.follow_robot("ROB_1", self.services["motion"])
             if options.record_trace:
                 self.services["motion"].service.add_listener(self._blocks.append)
             if options.max_time is not None:

@@ -77,6 +77,22 @@ _MODEL = re.compile(r"(?:^|_)(\d{3,4})(?:_|$)")
 KNOWN_MODELS = ("2600", "1600", "140")
 
 
+def task_robots(config: str | Path | None, tasks: list[TaskInfo]) -> dict[str, str]:
+    """{motion task name: its robot's name, lower case ("rob_1")}: SYS.cfg's
+    MECHANICAL_UNIT_GROUP -Robot of the task's -UseMechanicalUnitGroup, else ROB_n for the
+    n-th motion task (as the controller numbers them)."""
+    group_robot: dict[str, str] = {}
+    folder = Path(config) if config is not None else None
+    files = [p for p in folder.iterdir() if p.is_file()] if folder and folder.is_dir() else []
+    sys_cfg = next((p for p in files if p.name.lower() == "sys.cfg"), None)
+    if sys_cfg is not None:
+        for inst in read_cfg(sys_cfg, strict=False).instances("MECHANICAL_UNIT_GROUP"):
+            group_robot[str(inst.get("Name", "")).lower()] = str(inst.get("Robot", "")).lower()
+    motion = [t for t in tasks if t.motion_task]
+    return {t.name: group_robot.get((t.mech_group or "").lower()) or f"rob_{n}"
+            for n, t in enumerate(motion, start=1)}
+
+
 def robot_models(config: str | Path, tasks: list[TaskInfo]
                  ) -> tuple[dict[str, str], dict[str, Diagnostic]]:
     """{task name: robot model} for the motion tasks, from MOC.cfg's ROBOT -use_robot_type
@@ -99,15 +115,10 @@ def robot_models(config: str | Path, tasks: list[TaskInfo]
                 models[name] = f"irb{m.group(1)}"
             elif rtype:
                 unknown[name] = (rtype, inst.position_of("use_robot_type"))
-    group_robot: dict[str, str] = {}
-    if "sys.cfg" in files:
-        for inst in read_cfg(files["sys.cfg"], strict=False).instances("MECHANICAL_UNIT_GROUP"):
-            group_robot[str(inst.get("Name", "")).lower()] = str(inst.get("Robot", "")).lower()
     out: dict[str, str] = {}
     warnings: dict[str, Diagnostic] = {}
-    motion = [t for t in tasks if t.motion_task]
-    for n, t in enumerate(motion, start=1):
-        robot = group_robot.get((t.mech_group or "").lower()) or f"rob_{n}"
+    for task, robot in task_robots(folder, tasks).items():
+        t = next(t for t in tasks if t.name == task)
         if robot in models:
             out[t.name] = models[robot]
         elif robot in unknown:

@@ -15,11 +15,13 @@ signal keeps its value). `SystemOutputs` drives them during a run; the front end
 - TaskExecuting (-Arg2 task, default the first task): 1 while that task's program executes,
   0 once it has ended or stopped.
 - Error (-Arg2 task): 0, then 1 when that task stops on an unhandled error.
-- MechUnitNotMoving (-Arg1 "ROB_n", default ROB_1, the robot of the n-th motion task): 1 at
-  rest, 0 from the first 4 ms sample at which the robot's joints move until the first sample
-  at which they stand still (or the sample at the end of its path, a fine point); TCPSpeed (an AO) the TCP speed in m/s (to 1 mm/s). Both are
-  driven at the sample times, and only when they change. A read of one of them brings the
-  robot up to the program's time first, so DOutput / WaitDO see the state of that instant.
+- MechUnitNotMoving (-Arg1 the robot, default ROB_1; a motion task's robot is its mechanical
+  unit group's -Robot in SYS.cfg, else ROB_n for the n-th motion task): 1 at rest, 0 from
+  the first 4 ms sample at which the robot's joints move until the first sample at which they
+  stand still (or the sample at the end of its path, a fine point).
+- TCPSpeed (an AO): the TCP speed in m/s (to 1 mm/s).
+Both are driven at the sample times, and only when they change. A read of one of them brings
+the robot up to the program's time first, so DOutput / WaitDO see the state of that instant.
 
 Status spellings are compared without case, spaces, '_' or '-'; the variants in `ALIASES`
 are accepted too (best knowledge of how RobotWare and public EIO.cfg files write them).
@@ -181,10 +183,11 @@ class SystemOutputs:
             if out.status == "CycleOn":
                 self._drive(out, 0.0)
 
-    def follow_robot(self, number: int, bridge: Any) -> None:
-        """Drive MechUnitNotMoving / TCPSpeed of ROB_`number` (the robot of the number-th
-        motion task; no -Arg1 is ROB_1) from the samples of `bridge` (a MotionBridge)."""
-        unit = f"rob_{number}"
+    def follow_robot(self, robot: str, bridge: Any) -> None:
+        """Drive MechUnitNotMoving / TCPSpeed of mechanical unit `robot` ("ROB_1": the robot
+        of a motion task, rapidpy.config.sys_cfg.task_robots; no -Arg1 is ROB_1) from the
+        samples of `bridge` (a MotionBridge)."""
+        unit = robot.lower().replace(" ", "")
         mine = [o for o in self.outputs if o.status in ROBOT_STATES
                 and (o.mech_unit or "ROB_1").lower().replace(" ", "") == unit]
         if not mine or bridge is None:

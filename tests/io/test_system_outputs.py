@@ -313,3 +313,56 @@ def test_a_backup_drives_task_and_robot_outputs_for_every_task(tmp_path: Path) -
         "bg error 1", "bg executing 0", "rob error 0",
         "state: moving, rob executing 1", "state: stopped", "state: stopped",
     ]
+
+
+SWAPPED_SIGNALS = """EIO_SIGNAL:
+
+      -Name "doRob1Still" -SignalType "DO"
+
+      -Name "doRob2Still" -SignalType "DO"
+#
+SYSSIG_OUT:
+
+      -Status "MechUnitNotMoving" -Signal "doRob1Still" -Arg1 "ROB_1"
+
+      -Status "MechUnitNotMoving" -Signal "doRob2Still" -Arg1 "ROB_2"
+"""
+MOVER = f"""MODULE Mover
+{TARGETS}
+  PROC main()
+    MoveJ p1, v1000, fine, tool0;
+    MoveL p2, v100, fine, tool0;
+  ENDPROC
+ENDMODULE
+"""
+IDLE = """MODULE Idle
+  PROC main()
+    WaitTime 3;
+  ENDPROC
+ENDMODULE
+"""
+WATCH = """MODULE Watch
+  PROC main()
+    WaitDO doRob2Still, 0 \\MaxTime:=2;
+    TPWrite "ROB_2 moving; ROB_1 still " \\Num:=DOutput(doRob1Still);
+    WaitTime 6;  ! both moves of T_ROB1 are done (about 3 s)
+    TPWrite "ROB_2 still " \\Num:=DOutput(doRob2Still);
+  ENDPROC
+ENDMODULE
+"""
+
+
+def test_a_robot_is_named_by_its_mechanical_unit_group(tmp_path: Path) -> None:
+    """SYS.cfg gives T_ROB1 the group whose robot is ROB_2 (and T_ROB2 ROB_1): the outputs of
+    ROB_2 follow T_ROB1's robot, which moves; those of ROB_1 stay at rest."""
+    backup = make_backup(tmp_path / "bk", [
+        ("T_ROB1", '-Type "NORMAL" -MotionTask -UseMechanicalUnitGroup "mg_b"', "M.mod", MOVER),
+        ("T_ROB2", '-Type "NORMAL" -MotionTask -UseMechanicalUnitGroup "mg_a"', "I.mod", IDLE),
+        ("T_WATCH", '-Type "NORMAL"', "W.mod", WATCH),
+    ], HEADER + SWAPPED_SIGNALS)
+    with open(backup / "SYSPAR" / "SYS.cfg", "a", encoding="utf-8") as f:
+        f.write('#\nMECHANICAL_UNIT_GROUP:\n\n      -Name "mg_a" -Robot "ROB_1"\n\n'
+                '      -Name "mg_b" -Robot "ROB_2"\n')
+    r = rapidpy_cmd("run", str(backup), "--no-persist")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines() == ["ROB_2 moving; ROB_1 still 1", "ROB_2 still 1"]
