@@ -51,7 +51,8 @@ class Program:
         `config`: a folder of ABB .cfg files (default: the folder's or the backup's own).
         `task`: which TASKn folder of a backup (default: the first). `unsupported`: warn
         about built-ins rapidpy cannot execute yet (as `rapidpy check` does). Syntax and
-        check errors do not raise: they are in `diagnostics` (`ok` is False). A path that
+        check errors, and routines nested beyond what `start()` can compile
+        (rapidpy.limits), do not raise: they are in `diagnostics` (`ok` is False). A path that
         does not exist or a bad configuration raises LoadError with located diagnostics."""
         from rapidpy.io.service import io_service_from_args
         from rapidpy.loader import allow_deep_recursion, load_program
@@ -61,7 +62,12 @@ class Program:
         io, signals = io_service_from_args(RunOptions(config=sources.config), sources.files)
         diagnostics = list(getattr(io, "diagnostics", []))
         checked = load_program(list(sources.files), predefined=signals, unsupported=unsupported)
-        return cls(sources, checked, signals, diagnostics + list(checked.diagnostics))
+        diagnostics += checked.diagnostics
+        if checked.ok:  # what starting it would refuse (routines beyond the host's limits)
+            from rapidpy.limits import compile_diagnostics
+
+            diagnostics += compile_diagnostics(checked)
+        return cls(sources, checked, signals, diagnostics)
 
     # ------------------------------------------------------------------ what was loaded
 

@@ -113,6 +113,24 @@ def test_a_program_with_errors_cannot_start(tmp_path: Path) -> None:
         program.start()
 
 
+def test_a_routine_too_deep_to_run_is_an_error_of_load_as_of_check(tmp_path: Path) -> None:
+    """21 nested FOR loops: Python compiles at most 20 nested blocks in one function, so
+    `run` refuses the routine; `load` says so at the same line as `rapidpy check`."""
+    body = "".join(f"    FOR i{k} FROM 1 TO 1 DO\n" for k in range(21))
+    text = ("MODULE Deep\n  PROC main()\n" + body + "      TPWrite \"deep\";\n"
+            + "    ENDFOR\n" * 21 + "  ENDPROC\nENDMODULE\n")
+    path = _module(tmp_path, "deep.mod", text)
+    program = Program.load(path)
+    assert not program.ok
+    check = subprocess.run([sys.executable, "-m", "rapidpy", "check", str(path)],
+                           capture_output=True, text=True, timeout=120)
+    assert check.returncode == 1
+    (d,) = program.errors
+    assert f"{path}:{d.pos.line}:{d.pos.col}: error: " in check.stderr
+    with pytest.raises(LoadError):
+        program.start()
+
+
 STATUS = """MODULE Status
   VAR num n := 0;
   PERS num kept := 1;
