@@ -6,8 +6,8 @@ colour on a terminal and plain text when piped.
 
 Exit codes (docs/exit-status.md, rapidpy.exit_status): 0 normal end (or a clean check), 1 an
 unhandled RAPID error or check errors, 2 a load error (syntax, missing file, a limit) or bad
-usage, 3 the program ended but its PERS values could not be written back, 4 the run reached
-`--max-time`, 128 + N stopped by signal N (130 SIGINT/Ctrl-C, 143 SIGTERM, 129 SIGHUP; PERS
+usage, 3 the program ended but its PERS values could not be written back, 4 the program did
+not end (`--max-time` reached, or stuck waiting for ever), 128 + N stopped by signal N (130 SIGINT/Ctrl-C, 143 SIGTERM, 129 SIGHUP; PERS
 values are written back first).
 """
 
@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import NoReturn
 
 from rapidpy.console import TOO_DEEP, Reporter
-from rapidpy.exit_status import EXIT_ERROR, EXIT_LOAD, EXIT_OK, EXIT_PERS, EXIT_TIMEOUT
+from rapidpy.exit_status import EXIT_ERROR, EXIT_LOAD, EXIT_OK, EXIT_PERS, EXIT_UNFINISHED
 from rapidpy.signals_stop import StopSignals, as_host_stop, signal_name
 
 
@@ -285,7 +285,10 @@ def cmd_run(args: argparse.Namespace, rep: Reporter, stops: StopSignals | None =
         status = host.status
     elif result.status == "timeout":
         rep.event(f"program stopped: {result.reason}")
-        status = EXIT_TIMEOUT
+        status = EXIT_UNFINISHED
+    elif result.status == "stuck":
+        rep.event(result.reason)
+        status = EXIT_UNFINISHED
     elif result.reason:
         rep.event(result.reason)
     for path, message in result.persist_failures:

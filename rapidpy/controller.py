@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from rapidpy.console import Reporter
-from rapidpy.exit_status import EXIT_ERROR, EXIT_LOAD, EXIT_OK, EXIT_PERS, EXIT_TIMEOUT
+from rapidpy.exit_status import EXIT_ERROR, EXIT_LOAD, EXIT_OK, EXIT_PERS, EXIT_UNFINISHED
 from rapidpy.interp.scheduler import Scheduler, TaskInfo
 from rapidpy.signals_stop import StopSignals, as_host_stop, signal_name
 
@@ -243,11 +243,13 @@ def run_tasks(setups: list[TaskSetup], args: argparse.Namespace, rep: Reporter,
                 status = EXIT_ERROR
             elif r.reason and r.reason != r.killed:
                 rep.event(f"task {r.info.name}: {r.reason}")
-        if sched.timed_out and status == EXIT_OK:
-            rep.event(f"program stopped: {sched.stopping}")
-            status = EXIT_TIMEOUT
         for bridge in {id(b): b for b in bridges.values()}.values():
             finish_motion(bridge, complete=status == EXIT_OK)
+        if sched.timed_out and status == EXIT_OK:
+            rep.event(f"program stopped: {sched.stopping}")
+            status = EXIT_UNFINISHED
+        if status == EXIT_OK and any(r.stuck for r in sched.runners):
+            status = EXIT_UNFINISHED  # a task waits for ever (its reason is reported above)
         for task in tasks:
             close_files(task)
             close_sockets(task)

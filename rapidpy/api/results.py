@@ -67,7 +67,9 @@ class Result:
     """How a run ended.
 
     `status`: "ended" (the entry routine returned or EXIT), "error" (an unhandled RAPID error:
-    `error`), "stopped" (Stop, a time limit, `Run.stop`, Ctrl-C: `reason` says which).
+    `error`), "stopped" (Stop, `Run.stop`, Ctrl-C: `reason` says which), "timeout" (the
+    `max_time` limit), "stuck" (it waits for something nothing left can bring, such as a robot
+    stopped by StopMove with nobody to start it: a controller would wait for ever).
     `persist_failures`: (file, message) for PERS values that could not be written back."""
 
     status: str

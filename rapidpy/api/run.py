@@ -329,6 +329,8 @@ class Run:
                 return "error", stop.error, stop.reason
             if self._timed_out:
                 return "timeout", None, stop.reason
+            if stop.stuck:
+                return "stuck", None, stop.reason
             return ("ended" if self.task.exited else "stopped"), None, stop.reason
         except KeyboardInterrupt as exc:  # Ctrl-C, or a host stop signal (rapidpy.signals_stop)
             self.interrupt = exc
@@ -347,7 +349,7 @@ class Run:
             self.options.on_stop()
         try:
             motion = self.services.get("motion")
-            finish_motion(motion, complete=status in ("ended", "stopped", "timeout"))
+            finish_motion(motion, complete=status in ("ended", "stopped", "timeout", "stuck"))
             late = getattr(motion, "finish_error", None)
             if late is not None and error is None:  # a fault while the robot ran out its path
                 status, error, reason = "error", late, str(late)

@@ -54,9 +54,11 @@ _RETRY_OFFSETS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 class TaskStopped(Exception):
     """How `Task.run()` ends other than by returning: an unhandled error, Stop or EXIT."""
 
-    def __init__(self, error: RapidError | None = None, reason: str = "") -> None:
+    def __init__(self, error: RapidError | None = None, reason: str = "",
+                 stuck: bool = False) -> None:
         self.error = error
         self.reason = reason or (error.describe() if error is not None else "stopped")
+        self.stuck = stuck  # stopped because it could never go on (see Abort)
         super().__init__(self.reason)
 
 
@@ -64,14 +66,18 @@ class Abort(BaseException):
     """Unwinds the whole task: EXIT, Stop, or an error nothing may recover from.
 
     A BaseException so that `except Exception` in native code never swallows it.
-    `kind` is "exit", "stop" or "error"; UNDO handlers run for "exit" and "error".
+    `kind` is "exit", "stop" or "error"; UNDO handlers run for "exit" and "error". `stuck`
+    (a "stop"): the program waits for something nothing left can bring (a robot stopped by
+    StopMove with nobody to start it again), where a controller would wait for ever.
     """
 
-    def __init__(self, kind: str, error: RapidError | None = None, reason: str = "") -> None:
+    def __init__(self, kind: str, error: RapidError | None = None, reason: str = "",
+                 stuck: bool = False) -> None:
         super().__init__(kind, reason)
         self.kind = kind
         self.error = error
         self.reason = reason
+        self.stuck = stuck
 
 
 class ReturnSignal(BaseException):

@@ -77,6 +77,7 @@ class Runner:
     preempt: bool = False
     error: RapidError | None = None
     reason: str = ""
+    stuck: bool = False  # stopped because it could never go on (TaskStopped.stuck)
     shared: list[tuple[str, int]] = field(default_factory=list)  # (PERS key, slot)
     crash: Exception | None = None
 
@@ -393,7 +394,7 @@ class Scheduler:
                     if stop.error is None and stop.reason == EXIT_CYCLE and not r.killed:
                         self.sleep(task, self.ticks + RESTART_COST)
                         continue
-                    r.error, r.reason = stop.error, stop.reason
+                    r.error, r.reason, r.stuck = stop.error, stop.reason, stop.stuck
                     break
                 if not r.info.background or r.killed:
                     break

@@ -298,7 +298,7 @@ class Task:
         except Abort as a:
             if a.error is not None:
                 self._report(a.error)
-            raise TaskStopped(a.error, a.reason) from None
+            raise TaskStopped(a.error, a.reason, stuck=a.stuck) from None
         except CATCH as exc:
             err = ert.translate(exc)
             if err is None:

@@ -353,7 +353,7 @@ class MotionBridge:
 
         reason = (f"{what}: the robot is stopped (StopMove) and nothing is left that could "
                   "start it again: program execution stopped")
-        return Abort("stop", None, reason)
+        return Abort("stop", None, reason, stuck=True)
 
     def align_to_tick(self) -> None:
         """Let time run to the next 4 ms tick, so the stop point is a sample at rest."""

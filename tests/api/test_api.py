@@ -131,6 +131,15 @@ def test_a_routine_too_deep_to_run_is_an_error_of_load_as_of_check(tmp_path: Pat
         program.start()
 
 
+def test_a_program_nothing_can_go_on_with_is_stuck(tmp_path: Path) -> None:
+    program = Program.load(_module(tmp_path, "s.mod", "MODULE S\n  PROC main()\n    StopMove;\n"
+                                   "    MoveL Offs(CRobT(), 5, 0, 0), v100, fine, tool0;\n"
+                                   "  ENDPROC\nENDMODULE\n"))
+    result = program.run(persist=False)
+    assert result.status == "stuck" and not result.ok and result.error is None
+    assert "nothing is left that could start it again" in result.reason
+
+
 STATUS = """MODULE Status
   VAR num n := 0;
   PERS num kept := 1;

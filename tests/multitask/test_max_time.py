@@ -1,5 +1,6 @@
-"""`rapidpy run --max-time SECONDS`: a program that would wait forever (as a controller does)
-is stopped at that much simulated time, with its PERS written back, and exit status 4."""
+"""Runs that do not end: `rapidpy run --max-time SECONDS` stops a program that would wait for
+ever (as a controller does) at that much simulated time, with its PERS written back; a program
+stuck where nothing left can make it go on is stopped there. Both exit with status 4."""
 
 from __future__ import annotations
 
@@ -68,3 +69,37 @@ def test_the_limit_must_be_a_positive_number(tmp_path: Path) -> None:
         r = rapidpy("run", str(mod), "--max-time", bad)
         assert r.returncode == 2
         assert "--max-time" in r.stderr and "Traceback" not in r.stderr
+
+
+STUCK = """MODULE S
+PERS num seen := 0;
+PROC main()
+    seen := 1;
+    StopMove;
+    MoveL Offs(CRobT(), 10, 0, 0), v100, fine, tool0;
+    TPWrite "never";
+ENDPROC
+ENDMODULE
+"""
+
+
+def test_a_robot_nobody_can_restart_ends_the_run_with_status_4(tmp_path: Path) -> None:
+    mod = tmp_path / "s.mod"
+    mod.write_text(STUCK, encoding="utf-8")
+    r = rapidpy("run", str(mod))
+    assert r.returncode == 4, r.stderr
+    assert r.stdout == ""
+    assert "the robot is stopped (StopMove) and nothing is left that could start it" in r.stderr
+    assert "PERS num seen := 1;" in mod.read_text(encoding="utf-8")
+
+
+def test_a_stuck_motion_task_of_a_backup_ends_the_run_with_status_4(tmp_path: Path) -> None:
+    backup = make_backup(tmp_path / "bk", [
+        ("T_ROB1", '-Type "NORMAL" -MotionTask', {"S.mod": STUCK}),
+        ("T_OTHER", '-Type "NORMAL"', {"O.mod": 'MODULE O\nPROC main()\n  TPWrite "other";\n'
+                                                'ENDPROC\nENDMODULE\n'}),
+    ])
+    r = rapidpy("run", str(backup), "--no-persist")
+    assert r.returncode == 4, r.stderr
+    assert r.stdout == "other\n"
+    assert "task T_ROB1: in-position wait: the robot is stopped (StopMove)" in r.stderr
