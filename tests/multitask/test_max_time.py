@@ -21,10 +21,15 @@ ENDMODULE
 """
 
 
+def _run_file(tmp_path: Path, text: str, *options: str):
+    """`rapidpy run` of `text` written as m.mod; (the completed process, the module path)."""
+    mod = tmp_path / "m.mod"
+    mod.write_text(text, encoding="utf-8")
+    return rapidpy("run", str(mod), *options), mod
+
+
 def test_a_single_file_run_stops_at_the_limit(tmp_path: Path) -> None:
-    mod = tmp_path / "w.mod"
-    mod.write_text(WAITS, encoding="utf-8")
-    r = rapidpy("run", str(mod), "--max-time", "3")
+    r, mod = _run_file(tmp_path, WAITS, "--max-time", "3")
     assert r.returncode == 4, r.stderr
     assert r.stdout == "before\n"
     assert "the simulated time limit of 3 s was reached before the program ended" in r.stderr
@@ -32,10 +37,8 @@ def test_a_single_file_run_stops_at_the_limit(tmp_path: Path) -> None:
 
 
 def test_a_program_that_ends_in_time_is_not_affected(tmp_path: Path) -> None:
-    mod = tmp_path / "ok.mod"
-    mod.write_text('MODULE O\nPROC main()\n  WaitTime 2;\n  TPWrite "done";\nENDPROC\nENDMODULE\n',
-                   encoding="utf-8")
-    r = rapidpy("run", str(mod), "--no-persist", "--max-time", "2.5")
+    r, _ = _run_file(tmp_path, 'MODULE O\nPROC main()\n  WaitTime 2;\n  TPWrite "done";\n'
+                               'ENDPROC\nENDMODULE\n', "--no-persist", "--max-time", "2.5")
     assert r.returncode == 0, r.stderr
     assert r.stdout == "done\n"
 
@@ -63,10 +66,8 @@ ENDMODULE
 
 
 def test_the_limit_must_be_a_positive_number(tmp_path: Path) -> None:
-    mod = tmp_path / "w.mod"
-    mod.write_text(WAITS, encoding="utf-8")
     for bad in ("0", "-1", "soon", "inf"):
-        r = rapidpy("run", str(mod), "--max-time", bad)
+        r, _ = _run_file(tmp_path, WAITS, "--max-time", bad)
         assert r.returncode == 2
         assert "--max-time" in r.stderr and "Traceback" not in r.stderr
 
@@ -84,9 +85,7 @@ ENDMODULE
 
 
 def test_a_robot_nobody_can_restart_ends_the_run_with_status_4(tmp_path: Path) -> None:
-    mod = tmp_path / "s.mod"
-    mod.write_text(STUCK, encoding="utf-8")
-    r = rapidpy("run", str(mod))
+    r, mod = _run_file(tmp_path, STUCK)
     assert r.returncode == 4, r.stderr
     assert r.stdout == ""
     assert "the robot is stopped (StopMove) and nothing is left that could start it" in r.stderr
