@@ -83,16 +83,10 @@ def load_system() -> tuple[list[ast.Module], list[ast.SignatureFile]]:
 
 def _parse_system(sys_files: list[Path], sig_files: list[Path]
                   ) -> tuple[list[ast.Module], list[ast.SignatureFile], list[Diagnostic]]:
-    from rapidpy.syntax.parser import parse_file, parse_signatures
+    from rapidpy.syntax.parser import parse_signatures
 
-    modules: list[ast.Module] = []
+    modules, diags = parse_paths(sys_files)
     sigs: list[ast.SignatureFile] = []
-    diags: list[Diagnostic] = []
-    for p in sys_files:
-        try:
-            modules.append(parse_file(p))
-        except (RapidSyntaxError, LoadError, LocatedError) as exc:
-            diags.extend(_syntax_diag(exc, str(p)))
     for p in sig_files:
         try:
             sigs.append(parse_signatures(p.read_text(encoding="utf-8"), str(p)))
